@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.18)
+project(sph LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
+# Debian's PETSc.pc lacks HDF5's include path (PETSc's headers include hdf5.h).
+pkg_check_modules(HDF5MPI IMPORTED_TARGET hdf5-openmpi)
+find_package(OpenMP COMPONENTS CXX)
+
+add_library(sphcore STATIC
+  src/kernel.cpp src/log.cpp src/particles.cpp src/physics.cpp src/domain.cpp src/halo.cpp
+  src/neighbours.cpp src/geometry.cpp src/integrate.cpp src/output.cpp src/probes.cpp
+  src/sim.cpp)
+target_include_directories(sphcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sphcore PUBLIC PkgConfig::PETSC MPI::MPI_CXX)
+if(HDF5MPI_FOUND)
+  target_link_libraries(sphcore PUBLIC PkgConfig::HDF5MPI)
+endif()
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(sphcore PUBLIC OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(sphcore PUBLIC -Wall -Wextra -Wno-unused-parameter)
+
+add_executable(sph src/main.cpp)
+target_link_libraries(sph PRIVATE sphcore)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,53 @@
+#pragma once
+// The cell grid (a DMDA whose cells are at least the kernel support wide) and the domain
+// decomposition it gives: each rank owns a box of cells and the particles inside it.
+#include <petscdmda.h>
+#include "sph/particles.h"
+#include <cmath>
+#include <vector>
+
+typedef enum { OUTSIDE_REMOVE = 0, OUTSIDE_ERROR = 1 } OutsidePolicy;
+extern const char *const OutsidePolicies[];
+
+typedef struct {
+  DM          da;            // 3D DMDA, one dof, stencil width 0: only its layout is used
+  PetscReal   lo[3], hi[3];  // the global box [m]
+  PetscReal   cell[3];       // cell edge in each direction (>= kernel support)
+  PetscInt    n[3];          // cells in each direction
+  PetscMPIInt P[3];          // ranks in each direction
+  PetscInt   *proc_of[3];    // proc_of[d][i]: process coordinate owning cell i along d
+  PetscInt   *start[3];      // start[d][p]: first cell of process coordinate p along d (P[d]+1 entries)
+  PetscInt    own_lo[3], own_hi[3]; // this rank's cells [own_lo, own_hi)
+  PetscReal   box_lo[3], box_hi[3]; // this rank's box [m]
+  OutsidePolicy outside;
+  PetscInt    removed;       // particles removed because they left the box (global count)
+} Domain;
+
+// Builds the DMDA over [lo, hi] with cells >= cellmin; reads -da_processors_* and -sph_outside.
+PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom);
+PetscErrorCode DomainDestroy(Domain *dom);
+PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer);
+
+// Cell index of x along d, clamped to the grid.
+static inline PetscInt DomainCellIndex(const Domain *dom, PetscInt d, PetscReal x)
+{
+  PetscInt i = (PetscInt)std::floor((x - dom->lo[d]) / dom->cell[d]);
+  return i < 0 ? 0 : (i >= dom->n[d] ? dom->n[d] - 1 : i);
+}
+static inline PetscBool DomainInside(const Domain *dom, const PetscReal x[3])
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (!(x[d] >= dom->lo[d] && x[d] < dom->hi[d])) return PETSC_FALSE; // also catches NaN
+  return PETSC_TRUE;
+}
+// Rank owning the cell of a point inside the box (DMDA order: x fastest).
+static inline PetscMPIInt DomainOwner(const Domain *dom, const PetscReal x[3])
+{
+  PetscInt p[3];
+  for (PetscInt d = 0; d < 3; d++) p[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d])];
+  return (PetscMPIInt)(p[0] + dom->P[0] * (p[1] + dom->P[1] * p[2]));
+}
+
+// Sends every particle to the rank that owns its cell. Particles outside the box are
+// reported (step, time, id, position) and removed or, with -sph_outside error, stop the run.
+PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time);

@@ -1,0 +1,40 @@
+#pragma once
+// Ghost particles: copies of the particles of other ranks that lie within the halo width of
+// this rank's box. Built after each migration; the state is refreshed by a PetscSF broadcast
+// in every right-hand-side evaluation.
+#include <petscsf.h>
+#include "sph/domain.h"
+
+#define STATE_DOF 7 // x, y, z, vx, vy, vz, rho per particle in the TS state
+
+typedef struct {
+  PetscReal    width;    // halo width: kernel support + skin
+  PetscSF      sf;       // roots: owned particles; leaves: ghost slots
+  MPI_Datatype unit;     // STATE_DOF reals
+  PetscInt     n;        // number of ghosts
+  PetscInt     cap;      // allocated ghost slots
+  PetscReal   *state;    // ghost state, STATE_DOF per ghost
+  PetscReal   *m;        // ghost mass
+  PetscInt    *kind;     // ghost kind
+  PetscInt64  *gid;      // ghost global ids
+} Halo;
+
+PetscErrorCode HaloCreate(Halo *halo, PetscReal width);
+PetscErrorCode HaloDestroy(Halo *halo);
+// Squared distance from x to the box [lo, hi] (0 inside).
+static inline PetscReal HaloBoxDistance2(const PetscReal lo[3], const PetscReal hi[3], const PetscReal x[3])
+{
+  PetscReal d2 = 0.0;
+  for (PetscInt d = 0; d < 3; d++) {
+    const PetscReal e = x[d] < lo[d] ? lo[d] - x[d] : (x[d] > hi[d] ? x[d] - hi[d] : 0.0);
+    d2 += e * e;
+  }
+  return d2;
+}
+// Finds, for each owned particle, the ranks whose box lies within the halo width, and builds
+// the SF. u: the owned state (STATE_DOF per particle). Also fills the ghosts' m, kind, gid
+// and state.
+PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u[]);
+// Refreshes the ghosts' state from the owned state u.
+PetscErrorCode HaloUpdateBegin(Halo *halo, const PetscReal u[]);
+PetscErrorCode HaloUpdateEnd(Halo *halo, const PetscReal u[]);

@@ -1,0 +1,7 @@
+#pragma once
+// The project's -log_view events, one per phase.
+#include <petsclog.h>
+#include "sph/compat.h"
+
+extern PetscLogEvent SPH_Neighbours, SPH_RHS, SPH_Halo, SPH_HaloBuild, SPH_Migrate, SPH_Output, SPH_Probes;
+PetscErrorCode SphLogRegister(void);

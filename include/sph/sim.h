@@ -1,0 +1,55 @@
+#pragma once
+// One simulation: the objects of every module and the time loop that drives them.
+#include <petscts.h>
+#include "sph/geometry.h"
+#include "sph/halo.h"
+#include "sph/neighbours.h"
+#include "sph/output.h"
+#include "sph/probes.h"
+
+// Per-particle arrays in cell-sorted order (owned + ghosts), refilled in each RHS evaluation.
+typedef struct {
+  PetscInt   cap;
+  PetscReal *v, *rho, *p, *c, *m;
+  PetscInt  *kind;
+  PetscBool *active; // per local cell: holds a particle that is not a fixed wall
+} RhsWork;
+
+typedef struct {
+  MPI_Comm  comm;
+  PetscReal hfac, h;       // -sph_hfac: h = hfac dp
+  PetscReal skin;          // halo skin [m]: particles may move skin/2 between rebuilds
+  PetscReal cfl, dt_fixed; // -sph_cfl, -sph_dt
+  Geometry  geo;
+  Physics   ph;
+  Domain    dom;
+  DM        sw;
+  Halo      halo;
+  CellList  cl;
+  RhsWork   work;
+  TS        ts;
+  Vec       U;             // owned state, STATE_DOF per particle, in swarm order
+  PetscInt  nown;
+  PetscInt64 *own_gid;     // owned particles' static data, in swarm order
+  PetscInt   *own_kind;
+  PetscReal  *own_m, *xref; // mass; positions at the last rebuild
+  PetscInt   own_cap;
+  PetscInt  *perm;         // sort work
+  PetscInt64 *keys;
+  PetscReal *pwork;
+  PetscInt64 *iwork;
+  PetscReal amax, cmax, mumax; // maxima over the RHS evaluations of the current step
+  PetscInt  nrhs, nrebuild;
+  Output    out;
+  Probes    probes;
+} Sim;
+
+PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim);
+PetscErrorCode SimRun(Sim *sim);
+PetscErrorCode SimDestroy(Sim *sim);
+
+// Pieces the tests use directly.
+PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t); // migrate, sort, halo, new U
+PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F);             // the TS RHS
+PetscErrorCode SimSyncSwarm(Sim *sim);                            // U -> swarm fields, pressure
+PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step from the last RHS maxima

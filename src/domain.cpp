@@ -1,0 +1,123 @@
+#include "sph/domain.h"
+#include "sph/log.h"
+
+const char *const OutsidePolicies[] = {"remove", "error", "OutsidePolicy", "OUTSIDE_", NULL};
+
+PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom)
+{
+  PetscMPIInt     size, rank;
+  PetscInt        n[3], P[3], xs[3], xm[3];
+  const PetscInt *l[3];
+  PetscBool       set = PETSC_FALSE, flg;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  for (PetscInt d = 0; d < 3; d++) {
+    PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "domain is empty along %c: [%g, %g]", (char)('x' + d), (double)lo[d], (double)hi[d]);
+    dom->lo[d] = lo[d];
+    dom->hi[d] = hi[d];
+    n[d]       = PetscMax(1, (PetscInt)std::floor((hi[d] - lo[d]) / cellmin));
+  }
+  dom->outside = OUTSIDE_REMOVE;
+  dom->removed = 0;
+  PetscOptionsBegin(comm, NULL, "Domain options", NULL);
+  PetscCall(PetscOptionsEnum("-sph_outside", "What to do with a particle that leaves the domain: remove (reported) or error", NULL, OutsidePolicies, (PetscEnum)dom->outside, (PetscEnum *)&dom->outside, NULL));
+  PetscOptionsEnd();
+
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[1], n[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, NULL, NULL, NULL, &dom->da));
+  PetscCall(PetscObjectSetName((PetscObject)dom->da, "cells"));
+  // Slices along x by default (the seed's layout); -da_processors_x/y/z choose any other.
+  for (const char *opt : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
+    PetscCall(PetscOptionsHasName(NULL, NULL, opt, &flg));
+    set = (PetscBool)(set || flg);
+  }
+  if (!set && n[0] >= size) PetscCall(DMDASetNumProcs(dom->da, size, 1, 1));
+  PetscCall(DMSetFromOptions(dom->da));
+  PetscCall(DMSetUp(dom->da));
+  PetscCall(DMDAGetInfo(dom->da, NULL, &n[0], &n[1], &n[2], &P[0], &P[1], &P[2], NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(dom->da, &l[0], &l[1], &l[2]));
+  PetscCall(DMDAGetCorners(dom->da, &xs[0], &xs[1], &xs[2], &xm[0], &xm[1], &xm[2]));
+  PetscInt pc[3];
+  for (PetscInt d = 0; d < 3; d++) {
+    dom->n[d]    = n[d];
+    dom->P[d]    = (PetscMPIInt)P[d];
+    dom->cell[d] = (hi[d] - lo[d]) / n[d];
+    // -da_grid_* may have changed the cell count: cells must still hold the kernel support.
+    PetscCheck(dom->cell[d] >= cellmin * (1.0 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE, "cells along %c are %g m wide, less than the kernel support %g m (check -da_grid_%c)", (char)('x' + d), (double)dom->cell[d], (double)cellmin, (char)('x' + d));
+    PetscCall(PetscMalloc1(n[d], &dom->proc_of[d]));
+    PetscCall(PetscMalloc1(P[d] + 1, &dom->start[d]));
+    dom->start[d][0] = 0;
+    for (PetscInt p = 0; p < P[d]; p++) {
+      dom->start[d][p + 1] = dom->start[d][p] + l[d][p];
+      for (PetscInt i = dom->start[d][p]; i < dom->start[d][p + 1]; i++) dom->proc_of[d][i] = p;
+    }
+    dom->own_lo[d] = xs[d];
+    dom->own_hi[d] = xs[d] + xm[d];
+    dom->box_lo[d] = lo[d] + xs[d] * dom->cell[d];
+    dom->box_hi[d] = (xs[d] + xm[d] == n[d]) ? hi[d] : lo[d] + (xs[d] + xm[d]) * dom->cell[d];
+    pc[d]          = dom->proc_of[d][xs[d]];
+  }
+  PetscCheck(pc[0] + P[0] * (pc[1] + P[1] * pc[2]) == rank, PETSC_COMM_SELF, PETSC_ERR_PLIB, "DMDA rank order is not x-fastest");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode DomainDestroy(Domain *dom)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt d = 0; d < 3; d++) {
+    PetscCall(PetscFree(dom->proc_of[d]));
+    PetscCall(PetscFree(dom->start[d]));
+  }
+  PetscCall(DMDestroy(&dom->da));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g] x [%g, %g] m, %" PetscInt_FMT " x %" PetscInt_FMT " x %" PetscInt_FMT " cells of %g x %g x %g m, %d x %d x %d ranks, particles outside: %s\n", (double)dom->lo[0], (double)dom->hi[0], (double)dom->lo[1], (double)dom->hi[1], (double)dom->lo[2], (double)dom->hi[2], dom->n[0], dom->n[1], dom->n[2], (double)dom->cell[0], (double)dom->cell[1], (double)dom->cell[2], dom->P[0], dom->P[1], dom->P[2], OutsidePolicies[dom->outside]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
+{
+  MPI_Comm       comm;
+  ParticleFields f;
+  PetscInt       nout = 0, nout_global, shown = 0;
+  const PetscInt max_shown = 10;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_Migrate, 0, 0, 0, 0));
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscInt i = 0; i < f.n; i++) {
+    const PetscReal *x = &f.x[3 * i];
+    if (DomainInside(dom, x)) {
+      f.rank[i] = DomainOwner(dom, x);
+    } else {
+      f.rank[i] = -1;
+      if (shown++ < max_shown)
+        PetscCall(PetscSynchronizedPrintf(comm, "particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") left the domain at step %" PetscInt_FMT ", t = %g s: position (%g, %g, %g), velocity (%g, %g, %g)\n", f.gid[i], f.kind[i], step, (double)time, (double)x[0], (double)x[1], (double)x[2], (double)f.v[3 * i], (double)f.v[3 * i + 1], (double)f.v[3 * i + 2]));
+      nout++;
+    }
+  }
+  if (nout > max_shown) PetscCall(PetscSynchronizedPrintf(comm, "... and %" PetscInt_FMT " more particles on this rank\n", nout - max_shown));
+  PetscCall(PetscSynchronizedFlush(comm, PETSC_STDOUT));
+  PetscCall(MPIU_Allreduce(&nout, &nout_global, 1, MPIU_INT, MPI_SUM, comm));
+  PetscCheck(nout_global == 0 || dom->outside != OUTSIDE_ERROR, comm, PETSC_ERR_USER, "%" PetscInt_FMT " particles left the domain at step %" PetscInt_FMT ", t = %g s (see above; -sph_outside remove drops them instead)", nout_global, step, (double)time);
+  // Removal moves the last particle into the freed slot: walk backwards.
+  PetscInt n = f.n;
+  std::vector<PetscInt> gone;
+  for (PetscInt i = n - 1; i >= 0; i--)
+    if (f.rank[i] < 0) gone.push_back(i);
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  for (PetscInt i : gone) PetscCall(DMSwarmRemovePointAtIndex(sw, i));
+  if (nout_global) {
+    dom->removed += nout_global;
+    PetscCall(PetscPrintf(comm, "removed %" PetscInt_FMT " particles that left the domain at step %" PetscInt_FMT " (%" PetscInt_FMT " so far)\n", nout_global, step, dom->removed));
+  }
+  PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
+  PetscCall(PetscLogEventEnd(SPH_Migrate, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,165 @@
+#include "sph/halo.h"
+#include "sph/log.h"
+#include <algorithm>
+#include <vector>
+
+PetscErrorCode HaloCreate(Halo *halo, PetscReal width)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(halo, sizeof(*halo)));
+  halo->width = width;
+  PetscCallMPI(MPI_Type_contiguous(STATE_DOF, MPIU_REAL, &halo->unit));
+  PetscCallMPI(MPI_Type_commit(&halo->unit));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode HaloDestroy(Halo *halo)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSFDestroy(&halo->sf));
+  if (halo->unit != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->unit));
+  PetscCall(PetscFree4(halo->state, halo->m, halo->kind, halo->gid));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Box of the process at coordinates p (one along each direction).
+static void ProcBox(const Domain *dom, const PetscInt p[3], PetscReal lo[3], PetscReal hi[3])
+{
+  for (PetscInt d = 0; d < 3; d++) {
+    lo[d] = dom->lo[d] + dom->start[d][p[d]] * dom->cell[d];
+    hi[d] = p[d] + 1 == dom->P[d] ? dom->hi[d] : dom->lo[d] + dom->start[d][p[d] + 1] * dom->cell[d];
+  }
+}
+
+PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u[])
+{
+  MPI_Comm    comm;
+  PetscMPIInt rank, nto = 0, nfrom, *fromranks;
+  PetscInt    nown, *fromdata;
+  PetscReal  *m;
+  PetscInt   *kind;
+  PetscInt64 *gid;
+  const PetscReal w2 = halo->width * halo->width;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_HaloBuild, 0, 0, 0, 0));
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(DMSwarmGetLocalSize(sw, &nown));
+
+  // Every (destination rank, owned particle) pair with the particle within the halo width of
+  // the destination's box; only processes whose cells the width reaches are tried.
+  std::vector<std::pair<PetscMPIInt, PetscInt>> pairs;
+  for (PetscInt i = 0; i < nown; i++) {
+    const PetscReal *x = &u[STATE_DOF * i];
+    PetscInt         plo[3], phi[3], p[3];
+    for (PetscInt d = 0; d < 3; d++) {
+      plo[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] - halo->width)];
+      phi[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] + halo->width)];
+    }
+    for (p[2] = plo[2]; p[2] <= phi[2]; p[2]++)
+      for (p[1] = plo[1]; p[1] <= phi[1]; p[1]++)
+        for (p[0] = plo[0]; p[0] <= phi[0]; p[0]++) {
+          const PetscMPIInt q = (PetscMPIInt)(p[0] + dom->P[0] * (p[1] + dom->P[1] * p[2]));
+          PetscReal         lo[3], hi[3];
+          if (q == rank) continue;
+          ProcBox(dom, p, lo, hi);
+          if (HaloBoxDistance2(lo, hi, x) <= w2) pairs.push_back({q, i});
+        }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+
+  // Tell each destination how many particles it gets and where they start in our send list.
+  std::vector<PetscMPIInt> toranks;
+  std::vector<PetscInt>    todata; // (count, offset) per destination
+  for (size_t k = 0; k < pairs.size(); k++) {
+    if (k == 0 || pairs[k].first != pairs[k - 1].first) {
+      toranks.push_back(pairs[k].first);
+      todata.push_back(0);
+      todata.push_back((PetscInt)k);
+      nto++;
+    }
+    todata[2 * (nto - 1)]++;
+  }
+  PetscCall(PetscCommBuildTwoSided(comm, 2, MPIU_INT, nto, toranks.data(), todata.data(), &nfrom, &fromranks, &fromdata));
+
+  // Ghost slots ordered by source rank. First SF: roots are our send-list entries; it tells
+  // each ghost slot which owned particle of its source it holds.
+  std::vector<PetscInt> src(nfrom);
+  for (PetscMPIInt s = 0; s < nfrom; s++) src[s] = s;
+  std::sort(src.begin(), src.end(), [&](PetscInt a, PetscInt b) { return fromranks[a] < fromranks[b]; });
+  PetscInt nghost = 0;
+  for (PetscMPIInt s = 0; s < nfrom; s++) nghost += fromdata[2 * s];
+  PetscSFNode *remote0, *remote;
+  PetscInt    *sendidx, *rootidx;
+  PetscCall(PetscMalloc1(nghost, &remote0));
+  PetscCall(PetscMalloc1(nghost, &remote));
+  PetscCall(PetscMalloc2((PetscInt)pairs.size(), &sendidx, nghost, &rootidx));
+  for (PetscInt s = 0, g = 0; s < nfrom; s++) {
+    const PetscInt k = src[s];
+    for (PetscInt j = 0; j < fromdata[2 * k]; j++, g++) {
+      remote0[g].rank  = fromranks[k];
+      remote0[g].index = fromdata[2 * k + 1] + j;
+    }
+  }
+  PetscCall(PetscFree(fromranks));
+  PetscCall(PetscFree(fromdata));
+  for (size_t k = 0; k < pairs.size(); k++) sendidx[k] = pairs[k].second;
+  PetscSF sf0;
+  PetscCall(PetscSFCreate(comm, &sf0));
+  PetscCall(PetscSFSetGraph(sf0, (PetscInt)pairs.size(), nghost, NULL, PETSC_COPY_VALUES, remote0, PETSC_COPY_VALUES));
+  PetscCall(PetscSFBcastBegin(sf0, MPIU_INT, sendidx, rootidx, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(sf0, MPIU_INT, sendidx, rootidx, MPI_REPLACE));
+  PetscCall(PetscSFDestroy(&sf0));
+
+  // The SF used in every RHS: roots are owned particles, leaves are ghost slots.
+  for (PetscInt g = 0; g < nghost; g++) {
+    remote[g].rank  = remote0[g].rank;
+    remote[g].index = rootidx[g];
+  }
+  PetscCall(PetscFree(remote0));
+  PetscCall(PetscFree2(sendidx, rootidx));
+  PetscCall(PetscSFDestroy(&halo->sf));
+  PetscCall(PetscSFCreate(comm, &halo->sf));
+  PetscCall(PetscSFSetGraph(halo->sf, nown, nghost, NULL, PETSC_COPY_VALUES, remote, PETSC_OWN_POINTER));
+  PetscCall(PetscSFSetUp(halo->sf));
+
+  if (nghost > halo->cap) {
+    PetscCall(PetscFree4(halo->state, halo->m, halo->kind, halo->gid));
+    halo->cap = (PetscInt)(1.2 * nghost) + 16;
+    PetscCall(PetscMalloc4(STATE_DOF * halo->cap, &halo->state, halo->cap, &halo->m, halo->cap, &halo->kind, halo->cap, &halo->gid));
+  }
+  halo->n = nghost;
+  PetscCall(DMSwarmGetField(sw, FIELD_M, NULL, NULL, (void **)&m));
+  PetscCall(DMSwarmGetField(sw, FIELD_KIND, NULL, NULL, (void **)&kind));
+  PetscCall(DMSwarmGetField(sw, FIELD_GID, NULL, NULL, (void **)&gid));
+  PetscCall(PetscSFBcastBegin(halo->sf, MPIU_REAL, m, halo->m, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(halo->sf, MPIU_INT, kind, halo->kind, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(halo->sf, MPIU_INT64, gid, halo->gid, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, MPIU_REAL, m, halo->m, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT, kind, halo->kind, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT64, gid, halo->gid, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  PetscCall(DMSwarmRestoreField(sw, FIELD_M, NULL, NULL, (void **)&m));
+  PetscCall(DMSwarmRestoreField(sw, FIELD_KIND, NULL, NULL, (void **)&kind));
+  PetscCall(DMSwarmRestoreField(sw, FIELD_GID, NULL, NULL, (void **)&gid));
+  PetscCall(PetscLogEventEnd(SPH_HaloBuild, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode HaloUpdateBegin(Halo *halo, const PetscReal u[])
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_Halo, 0, 0, 0, 0));
+  PetscCall(PetscSFBcastBegin(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode HaloUpdateEnd(Halo *halo, const PetscReal u[])
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSFBcastEnd(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  PetscCall(PetscLogEventEnd(SPH_Halo, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,122 @@
+// The SPH right-hand side F(t, U) and the time-step limit.
+#include "sph/sim.h"
+#include "sph/log.h"
+
+static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
+{
+  PetscFunctionBeginUser;
+  if (n > w->cap) { // grows rarely (the cell list grows with it)
+    PetscCall(PetscFree6(w->v, w->rho, w->p, w->c, w->m, w->kind));
+    w->cap = (PetscInt)(1.2 * n) + 16;
+    PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->p, w->cap, &w->c, w->cap, &w->m, w->cap, &w->kind));
+  }
+  if (!w->active) PetscCall(PetscMalloc1(ncell, &w->active));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F)
+{
+  const PetscReal *u;
+  PetscReal       *f;
+  CellList        *cl   = &sim->cl;
+  RhsWork         *w    = &sim->work;
+  Halo            *halo = &sim->halo;
+  const Physics   *ph   = &sim->ph;
+  const PetscInt   nown = sim->nown;
+  PetscReal        amax = 0, cmax = 0, mumax = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_RHS, 0, 0, 0, 0));
+  PetscCall(VecGetArrayRead(U, &u));
+  PetscCall(VecGetArrayWrite(F, &f));
+  PetscCall(HaloUpdateBegin(halo, u));
+  PetscCall(HaloUpdateEnd(halo, u));
+  PetscCall(CellListBuild(cl, &sim->dom, nown, u, sim->own_gid, halo->n, halo->state, halo->gid, STATE_DOF));
+  PetscCall(RhsWorkReserve(w, cl->np, cl->ncell));
+
+  // Gather the state into cell order; the EOS once per particle, not per pair.
+  for (PetscInt s = 0; s < cl->np; s++) {
+    const PetscInt   i  = cl->order[s];
+    const PetscReal *ui = i < nown ? &u[STATE_DOF * i] : &halo->state[STATE_DOF * (i - nown)];
+    w->v[3 * s]         = ui[3];
+    w->v[3 * s + 1]     = ui[4];
+    w->v[3 * s + 2]     = ui[5];
+    w->rho[s]           = ui[6];
+    w->p[s]             = PhysicsPressure(ph, ui[6]);
+    w->c[s]             = PhysicsSoundSpeed(ph, ui[6]);
+    w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
+    w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
+  }
+  // A fixed wall particle with no moving particle in reach has nothing to compute.
+  for (PetscInt c = 0; c < cl->ncell; c++) {
+    w->active[c] = PETSC_FALSE;
+    for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++)
+      if (w->kind[s] != KIND_WALL) {
+        w->active[c] = PETSC_TRUE;
+        break;
+      }
+  }
+
+  // One pass over the neighbours of each owned particle: each particle sums its own
+  // contributions (a gather: no atomics, and the same order on any number of ranks).
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax)
+  for (PetscInt c = 0; c < cl->ncell; c++) {
+    const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]);
+    PetscBool      near_active = PETSC_FALSE;
+    for (PetscInt k = PetscMax(ck - 1, 0); k <= PetscMin(ck + 1, cl->n[2] - 1) && !near_active; k++)
+      for (PetscInt j = PetscMax(cj - 1, 0); j <= PetscMin(cj + 1, cl->n[1] - 1) && !near_active; j++)
+        for (PetscInt i = PetscMax(ci - 1, 0); i <= PetscMin(ci + 1, cl->n[0] - 1); i++)
+          if (w->active[(k * cl->n[1] + j) * cl->n[0] + i]) {
+            near_active = PETSC_TRUE;
+            break;
+          }
+    for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++) {
+      const PetscInt i = cl->order[s];
+      if (i >= nown) continue; // ghosts get their RHS on their owner
+      PetscReal     *fi    = &f[STATE_DOF * i];
+      const PetscInt kindi = w->kind[s];
+      PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0};
+      if (kindi != KIND_WALL || near_active) {
+        CellListForNeighbours(cl, s, c, ph->kernel.support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
+          if (kindi == KIND_WALL && w->kind[t] == KIND_WALL) return; // fixed walls: no relative motion
+          const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
+          PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(kindi == KIND_FLUID && w->kind[t] == KIND_FLUID), &sum);
+        });
+      }
+      fi[6] = sum.drho;
+      if (kindi == KIND_FLUID) {
+        for (PetscInt d = 0; d < 3; d++) {
+          fi[d]     = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d];
+          fi[3 + d] = sum.acc[d] + ph->g[d];
+        }
+        amax = PetscMax(amax, std::sqrt(fi[3] * fi[3] + fi[4] * fi[4] + fi[5] * fi[5]));
+      } else {
+        for (PetscInt d = 0; d < 6; d++) fi[d] = 0; // boundary particles keep position and velocity
+      }
+      cmax  = PetscMax(cmax, w->c[s]);
+      mumax = PetscMax(mumax, sum.mu_max);
+    }
+  }
+  sim->amax  = PetscMax(sim->amax, amax);
+  sim->cmax  = PetscMax(sim->cmax, cmax);
+  sim->mumax = PetscMax(sim->mumax, mumax);
+  sim->nrhs++;
+  PetscCall(VecRestoreArrayWrite(F, &f));
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(PetscLogEventEnd(SPH_RHS, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt)
+{
+  PetscReal loc[3] = {sim->amax, sim->cmax, sim->mumax}, glob[3];
+  const PetscReal h = sim->h;
+
+  PetscFunctionBeginUser;
+  PetscCall(MPIU_Allreduce(loc, glob, 3, MPIU_REAL, MPI_MAX, sim->comm));
+  // Force criterion sqrt(h/|a|) and the acoustic-viscous one h/(c + max mu) (Monaghan & Kos 1999).
+  const PetscReal dt_f  = glob[0] > 0 ? std::sqrt(h / glob[0]) : PETSC_MAX_REAL;
+  const PetscReal dt_cv = h / (glob[1] + glob[2]);
+  *dt                   = sim->cfl * PetscMin(dt_f, dt_cv);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,19 @@
+#include "sph/log.h"
+
+PetscLogEvent SPH_Neighbours, SPH_RHS, SPH_Halo, SPH_HaloBuild, SPH_Migrate, SPH_Output, SPH_Probes;
+
+PetscErrorCode SphLogRegister(void)
+{
+  PetscClassId cid;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscClassIdRegister("SPH", &cid));
+  PetscCall(PetscLogEventRegister("SPHNeighbours", cid, &SPH_Neighbours));
+  PetscCall(PetscLogEventRegister("SPHRHS", cid, &SPH_RHS));
+  PetscCall(PetscLogEventRegister("SPHHaloUpdate", cid, &SPH_Halo));
+  PetscCall(PetscLogEventRegister("SPHHaloBuild", cid, &SPH_HaloBuild));
+  PetscCall(PetscLogEventRegister("SPHMigrate", cid, &SPH_Migrate));
+  PetscCall(PetscLogEventRegister("SPHOutput", cid, &SPH_Output));
+  PetscCall(PetscLogEventRegister("SPHProbes", cid, &SPH_Probes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,77 @@
+#include "sph/neighbours.h"
+#include "sph/log.h"
+
+PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, CellList *cl)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(cl, sizeof(*cl)));
+  cl->ncell = 1;
+  for (PetscInt d = 0; d < 3; d++) {
+    cl->lo[d] = PetscMax(0, dom->own_lo[d] - layers);
+    cl->n[d]  = PetscMin(dom->n[d], dom->own_hi[d] + layers) - cl->lo[d];
+    cl->ncell *= cl->n[d];
+  }
+  PetscCall(PetscMalloc1(cl->ncell + 1, &cl->start));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode CellListDestroy(CellList *cl)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree(cl->start));
+  PetscCall(PetscFree4(cl->order, cl->cellof, cl->xs, cl->gs));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida, PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride)
+{
+  const PetscInt np = na + nb;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_Neighbours, 0, 0, 0, 0));
+  if (np > cl->cap) { // grows rarely: after a migration brought more particles than ever before
+    PetscCall(PetscFree4(cl->order, cl->cellof, cl->xs, cl->gs));
+    cl->cap = (PetscInt)(1.2 * np) + 16;
+    PetscCall(PetscMalloc4(cl->cap, &cl->order, cl->cap, &cl->cellof, 3 * cl->cap, &cl->xs, cl->cap, &cl->gs));
+  }
+  cl->np = np;
+  PetscCall(PetscArrayzero(cl->start, cl->ncell + 1));
+  // Counting sort by cell (stable), particles clamped to the local grid.
+  for (PetscInt i = 0; i < np; i++) {
+    const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
+    PetscInt         c[3];
+    for (PetscInt d = 0; d < 3; d++) c[d] = PetscMin(PetscMax(DomainCellIndex(dom, d, x[d]) - cl->lo[d], 0), cl->n[d] - 1);
+    cl->cellof[i] = (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];
+    cl->start[cl->cellof[i] + 1]++;
+  }
+  for (PetscInt c = 0; c < cl->ncell; c++) cl->start[c + 1] += cl->start[c];
+  for (PetscInt i = 0; i < np; i++) {
+    const PetscInt s = cl->start[cl->cellof[i]]++;
+    cl->order[s]     = i;
+    cl->gs[s]        = i < na ? gida[i] : gidb[i - na];
+  }
+  for (PetscInt c = cl->ncell; c > 0; c--) cl->start[c] = cl->start[c - 1];
+  cl->start[0] = 0;
+  // Within each cell, order by global id (insertion sort: cells hold a few, mostly sorted).
+  for (PetscInt c = 0; c < cl->ncell; c++)
+    for (PetscInt s = cl->start[c] + 1; s < cl->start[c + 1]; s++) {
+      const PetscInt64 g = cl->gs[s];
+      const PetscInt   o = cl->order[s];
+      PetscInt         t = s;
+      for (; t > cl->start[c] && cl->gs[t - 1] > g; t--) {
+        cl->gs[t]    = cl->gs[t - 1];
+        cl->order[t] = cl->order[t - 1];
+      }
+      cl->gs[t]    = g;
+      cl->order[t] = o;
+    }
+  for (PetscInt s = 0; s < np; s++) {
+    const PetscInt   i = cl->order[s];
+    const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
+    cl->xs[3 * s]      = x[0];
+    cl->xs[3 * s + 1]  = x[1];
+    cl->xs[3 * s + 2]  = x[2];
+  }
+  PetscCall(PetscLogEventEnd(SPH_Neighbours, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

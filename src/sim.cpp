@@ -1,0 +1,315 @@
+// Setting up a simulation and its time loop.
+#include "sph/sim.h"
+#include "sph/log.h"
+#include <algorithm>
+#include <cmath>
+
+static PetscErrorCode RHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx)
+{
+  PetscFunctionBeginUser;
+  PetscCall(SimComputeRHS((Sim *)ctx, U, F));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The seed's two-stage Runge-Kutta: V* = V + dt/(2 theta) F(V), V' = V + dt ((1-theta) F(V) + theta F(V*)).
+// theta = 1/2 is Heun's method, theta = 1 the midpoint method.
+static PetscErrorCode RegisterThetaRK(PetscReal theta)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(theta >= 0.5 && theta <= 1.0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rk_theta %g must be in [0.5, 1]", (double)theta);
+  const PetscReal A[4] = {0, 0, 1.0 / (2 * theta), 0}, b[2] = {1 - theta, theta}, c[2] = {0, 1.0 / (2 * theta)};
+  PetscCall(TSRKRegister("theta", 2, 2, A, b, c, NULL, 0, NULL));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SimSetUpTS(Sim *sim)
+{
+  TSAdapt   adapt;
+  PetscReal theta = 0.5;
+
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(sim->comm, NULL, "Time integration options", NULL);
+  PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the seed's two-stage Runge-Kutta (-ts_type rk -ts_rk_type theta): 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
+  PetscOptionsEnd();
+  PetscCall(RegisterThetaRK(theta));
+  PetscCall(TSCreate(sim->comm, &sim->ts));
+  PetscCall(TSSetProblemType(sim->ts, TS_NONLINEAR));
+  PetscCall(TSSetRHSFunction(sim->ts, NULL, RHSFunction, sim));
+  PetscCall(TSSetType(sim->ts, TSRK));
+  PetscCall(TSRKSetType(sim->ts, "theta"));
+  PetscCall(TSSetMaxTime(sim->ts, 0.175)); // the default dam break to T = t sqrt(2g/a) = 3.2
+  PetscCall(TSSetMaxSteps(sim->ts, PETSC_MAX_INT));
+  // sph chooses each step (CFL or -sph_dt) and stops exactly at -ts_max_time itself.
+  PetscCall(TSSetExactFinalTime(sim->ts, TS_EXACTFINALTIME_STEPOVER));
+  PetscCall(TSGetAdapt(sim->ts, &adapt));
+  PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+  PetscCall(TSSetFromOptions(sim->ts));
+  PetscCall(TSSetSolution(sim->ts, sim->U));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SimReadOptions(Sim *sim)
+{
+  PetscReal dom[6];
+  PetscInt  nd = 6;
+  PetscBool dom_set;
+
+  PetscFunctionBeginUser;
+  sim->hfac     = 1.2;
+  sim->cfl      = 0.2;
+  sim->dt_fixed = 0;
+  PetscReal skin = 0.4; // in units of h
+  PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
+  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp", NULL, sim->hfac, &sim->hfac, NULL));
+  PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
+  PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
+  PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = 2h + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by 2h, and by its height above)", NULL, dom, &nd, &dom_set));
+  PetscOptionsEnd();
+  PetscCheck(sim->hfac >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hfac %g must be at least 1", (double)sim->hfac);
+  PetscCheck(sim->cfl > 0 && sim->cfl <= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)sim->cfl);
+  PetscCheck(sim->dt_fixed >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dt %g must not be negative", (double)sim->dt_fixed);
+  PetscCheck(skin > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be positive", (double)skin);
+  PetscCheck(!dom_set || nd == 6, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_domain takes 6 values, got %" PetscInt_FMT, nd);
+
+  PetscCall(GeometrySetFromOptions(sim->comm, &sim->geo));
+  sim->h    = sim->hfac * sim->geo.dp;
+  sim->skin = skin * sim->h;
+  PetscCall(PhysicsSetFromOptions(&sim->ph, sim->h, sim->geo.Hmax));
+  if (!dom_set) {
+    const PetscReal *b = sim->geo.bbox, pad = 2 * sim->h;
+    for (PetscInt d = 0; d < 3; d++) {
+      dom[d]     = b[d] - pad;
+      dom[d + 3] = b[d + 3] + pad;
+    }
+    dom[5] += b[5] - b[2]; // room for splashes above an open tank
+  }
+  for (PetscInt d = 0; d < 3; d++)
+    PetscCheck(sim->geo.bbox[d] >= dom[d] && sim->geo.bbox[d + 3] <= dom[d + 3], sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "the particles span [%g, %g] along %c, outside -sph_domain [%g, %g]", (double)sim->geo.bbox[d], (double)sim->geo.bbox[d + 3], (char)('x' + d), (double)dom[d], (double)dom[d + 3]);
+  PetscCall(DomainCreate(sim->comm, dom, dom + 3, sim->ph.kernel.support, &sim->dom));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(sim, sizeof(*sim)));
+  sim->comm = comm;
+  PetscCall(SimReadOptions(sim));
+  PetscCall(ParticlesCreate(comm, &sim->sw));
+  PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
+  PetscCall(HaloCreate(&sim->halo, sim->ph.kernel.support + sim->skin));
+  // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
+  const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
+  const PetscInt  layers = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
+  PetscCall(CellListCreate(&sim->dom, layers, &sim->cl));
+  PetscCall(SimRebuild(sim, 0, 0.0));
+  PetscCall(SimSetUpTS(sim));
+  PetscCall(OutputSetFromOptions(comm, &sim->out));
+  PetscCall(ProbesSetFromOptions(comm, &sim->geo, sim->out.dir, &sim->probes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Copies the TS state back into the swarm fields and evaluates the pressure.
+PetscErrorCode SimSyncSwarm(Sim *sim)
+{
+  ParticleFields   f;
+  const PetscReal *u;
+
+  PetscFunctionBeginUser;
+  if (!sim->U) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(VecGetArrayRead(sim->U, &u));
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  for (PetscInt i = 0; i < f.n; i++) {
+    for (PetscInt d = 0; d < 3; d++) {
+      f.x[3 * i + d] = u[STATE_DOF * i + d];
+      f.v[3 * i + d] = u[STATE_DOF * i + 3 + d];
+    }
+    f.rho[i] = u[STATE_DOF * i + 6];
+    f.p[i]   = PhysicsPressure(&sim->ph, f.rho[i]);
+  }
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  PetscCall(VecRestoreArrayRead(sim->U, &u));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Puts the owned particles in cell order (ties by global id), for locality in the RHS.
+static PetscErrorCode SortParticles(Sim *sim)
+{
+  ParticleFields f;
+  PetscInt       n;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  for (PetscInt i = 0; i < n; i++) {
+    PetscInt c[3];
+    for (PetscInt d = 0; d < 3; d++) c[d] = DomainCellIndex(&sim->dom, d, f.x[3 * i + d]);
+    sim->keys[i] = ((PetscInt64)c[2] * sim->dom.n[1] + c[1]) * sim->dom.n[0] + c[0];
+    sim->perm[i] = i;
+  }
+  const PetscInt64 *key = sim->keys, *gid = f.gid;
+  std::sort(sim->perm, sim->perm + n, [&](PetscInt a, PetscInt b) { return key[a] != key[b] ? key[a] < key[b] : gid[a] < gid[b]; });
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  PetscCall(ParticlesPermute(sim->sw, sim->perm, sim->pwork, sim->iwork));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
+{
+  ParticleFields f;
+  PetscReal     *u;
+  PetscInt       n;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimSyncSwarm(sim));
+  PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t));
+  PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
+  if (n > sim->own_cap) { // grows rarely: when this rank holds more particles than ever before
+    PetscCall(PetscFree4(sim->own_gid, sim->own_kind, sim->own_m, sim->xref));
+    PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
+    sim->own_cap = (PetscInt)(1.2 * n) + 16;
+    PetscCall(PetscMalloc4(sim->own_cap, &sim->own_gid, sim->own_cap, &sim->own_kind, sim->own_cap, &sim->own_m, 3 * sim->own_cap, &sim->xref));
+    PetscCall(PetscMalloc4(sim->own_cap, &sim->perm, sim->own_cap, &sim->keys, 3 * sim->own_cap, &sim->pwork, sim->own_cap, &sim->iwork));
+  }
+  PetscCall(SortParticles(sim));
+
+  // A new state vector of the new local size.
+  PetscCall(VecDestroy(&sim->U));
+  PetscCall(VecCreateMPI(sim->comm, STATE_DOF * n, PETSC_DETERMINE, &sim->U));
+  PetscCall(PetscObjectSetName((PetscObject)sim->U, "state"));
+  PetscCall(VecGetArrayWrite(sim->U, &u));
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  for (PetscInt i = 0; i < n; i++) {
+    for (PetscInt d = 0; d < 3; d++) {
+      u[STATE_DOF * i + d]     = f.x[3 * i + d];
+      u[STATE_DOF * i + 3 + d] = f.v[3 * i + d];
+      sim->xref[3 * i + d]     = f.x[3 * i + d];
+    }
+    u[STATE_DOF * i + 6] = f.rho[i];
+    sim->own_gid[i]      = f.gid[i];
+    sim->own_kind[i]     = f.kind[i];
+    sim->own_m[i]        = f.m[i];
+  }
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  sim->nown = n;
+  PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->sw, u));
+  PetscCall(VecRestoreArrayWrite(sim->U, &u));
+  sim->nrebuild++;
+
+  if (sim->ts) { // the TS keeps its time, step and dt; its work vectors are remade at the new size
+    PetscReal time, dt;
+    PetscInt  steps;
+    DM        tsdm;
+    PetscCall(TSGetTime(sim->ts, &time));
+    PetscCall(TSGetTimeStep(sim->ts, &dt));
+    PetscCall(TSGetStepNumber(sim->ts, &steps));
+    PetscCall(TSReset(sim->ts));
+    PetscCall(TSGetDM(sim->ts, &tsdm));
+    PetscCall(DMClearGlobalVectors(tsdm));
+    PetscCall(TSSetSolution(sim->ts, sim->U));
+    PetscCall(TSSetTime(sim->ts, time));
+    PetscCall(TSSetTimeStep(sim->ts, dt));
+    PetscCall(TSSetStepNumber(sim->ts, steps));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Largest displacement since the last rebuild; a non-finite state value is reported.
+static PetscErrorCode CheckState(Sim *sim, PetscInt step, PetscReal t, PetscReal *dmax)
+{
+  const PetscReal *u;
+  PetscReal        loc[2] = {0, 0}, glob[2];
+  PetscInt         bad    = -1;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(sim->U, &u));
+  for (PetscInt i = 0; i < sim->nown; i++) {
+    const PetscReal *ui = &u[STATE_DOF * i];
+    PetscReal        d2 = 0;
+    for (PetscInt d = 0; d < 3; d++) d2 += (ui[d] - sim->xref[3 * i + d]) * (ui[d] - sim->xref[3 * i + d]);
+    PetscReal sumv = d2 + ui[3] + ui[4] + ui[5] + ui[6];
+    if (!std::isfinite(sumv) && bad < 0) bad = i;
+    loc[0] = PetscMax(loc[0], d2);
+  }
+  if (bad >= 0) {
+    const PetscReal *ui = &u[STATE_DOF * bad];
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "non-finite state at step %" PetscInt_FMT ", t = %g s: particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") position (%g, %g, %g), velocity (%g, %g, %g), density %g\n", step, (double)t, sim->own_gid[bad], sim->own_kind[bad], (double)ui[0], (double)ui[1], (double)ui[2], (double)ui[3], (double)ui[4], (double)ui[5], (double)ui[6]));
+    loc[1] = 1;
+  }
+  PetscCall(VecRestoreArrayRead(sim->U, &u));
+  PetscCall(MPIU_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, sim->comm));
+  PetscCheck(glob[1] == 0, sim->comm, PETSC_ERR_FP, "the solution blew up at step %" PetscInt_FMT ", t = %g s (see above): reduce -sph_cfl or -sph_dt", step, (double)t);
+  *dmax = std::sqrt(glob[0]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Output and probes due at time t.
+static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool last)
+{
+  const PetscReal *u;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(sim->U, &u));
+  PetscCall(ProbesSample(&sim->probes, sim->comm, sim->nown, u, sim->own_kind, step, t, last));
+  PetscCall(VecRestoreArrayRead(sim->U, &u));
+  if (last || t >= sim->out.next - 1e-12) {
+    PetscCall(SimSyncSwarm(sim));
+    PetscCall(OutputWrite(&sim->out, sim->sw, t, step));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimRun(Sim *sim)
+{
+  PetscReal t_end, t = 0, dt, disp;
+  PetscInt  max_steps, step = 0;
+  Vec       F;
+  PetscLogDouble w0, w1;
+
+  PetscFunctionBeginUser;
+  PetscCall(TSGetMaxTime(sim->ts, &t_end));
+  PetscCall(TSGetMaxSteps(sim->ts, &max_steps));
+  PetscCall(PetscTime(&w0));
+  // One RHS evaluation at t = 0 gives the maxima for the first CFL step.
+  PetscCall(VecDuplicate(sim->U, &F));
+  PetscCall(SimComputeRHS(sim, sim->U, F));
+  PetscCall(VecDestroy(&F));
+  PetscCall(SimObserve(sim, 0, 0.0, PETSC_FALSE));
+  while (t < t_end * (1 - 1e-12) && step < max_steps) {
+    if (sim->dt_fixed > 0) dt = sim->dt_fixed;
+    else PetscCall(SimStableTimeStep(sim, &dt));
+    if (t + dt > t_end) dt = t_end - t;
+    sim->amax = sim->cmax = sim->mumax = 0;
+    PetscCall(TSSetTimeStep(sim->ts, dt));
+    PetscCall(TSStep(sim->ts));
+    PetscCall(TSGetTime(sim->ts, &t));
+    step++;
+    PetscCall(CheckState(sim, step, t, &disp));
+    if (disp > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
+    PetscCall(SimObserve(sim, step, t, (PetscBool)!(t < t_end * (1 - 1e-12) && step < max_steps)));
+  }
+  PetscCall(PetscTime(&w1));
+  PetscInt ntot;
+  PetscCall(DMSwarmGetSize(sim->sw, &ntot));
+  PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " particles removed\n", step, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * step / (w1 - w0), sim->dom.removed));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimDestroy(Sim *sim)
+{
+  PetscFunctionBeginUser;
+  PetscCall(ProbesDestroy(&sim->probes));
+  PetscCall(OutputDestroy(&sim->out));
+  PetscCall(TSDestroy(&sim->ts));
+  PetscCall(VecDestroy(&sim->U));
+  PetscCall(PetscFree4(sim->own_gid, sim->own_kind, sim->own_m, sim->xref));
+  PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
+  PetscCall(PetscFree6(sim->work.v, sim->work.rho, sim->work.p, sim->work.c, sim->work.m, sim->work.kind));
+  PetscCall(PetscFree(sim->work.active));
+  PetscCall(CellListDestroy(&sim->cl));
+  PetscCall(HaloDestroy(&sim->halo));
+  PetscCall(DMDestroy(&sim->sw));
+  PetscCall(DomainDestroy(&sim->dom));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
