@@ -1,0 +1,25 @@
+#pragma once
+// Snapshots: one HDF5 file per output time (every field of every particle, written in
+// parallel through PetscViewerHDF5) and one XDMF file that lists them as a time series.
+#include "sph/particles.h"
+
+typedef struct {
+  char       dir[PETSC_MAX_PATH_LEN]; // -sph_output_dir
+  PetscReal  interval;                // -sph_output_interval [s] (<= 0: first and last only)
+  PetscReal  next;                    // next output time
+  PetscInt   count;                   // snapshots written
+  PetscInt   cap;                     // allocated entries of times/npoints
+  PetscReal *times;                   // time of each snapshot
+  PetscInt  *npoints;                 // global particle count of each snapshot
+  // Write buffers, kept between snapshots and rebuilt only when the local count changes.
+  Vec          vecs[8]; // one per swarm field, without storage: the field's array is placed in
+  PetscScalar *buf;     // an integer field converted to scalars
+  PetscInt     nlocal;  // local particle count vecs and buf were made for (-1: none yet)
+} Output;
+
+// Reads the options, creates the folder (and its parents) and checks it can be written.
+PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out);
+// Writes snapshot number out->count at time t: <dir>/particles_NNNNNN.h5, then rewrites
+// <dir>/particles.xdmf, and prints one line. The swarm's fields must be current.
+PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step);
+PetscErrorCode OutputDestroy(Output *out);

@@ -1,0 +1,233 @@
+#include "sph/output.h"
+#include "sph/log.h"
+#include <petscviewerhdf5.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#if defined(PETSC_USE_COMPLEX)
+  #error "output.cpp writes real Vecs: a complex build would add a trailing dimension to every dataset"
+#endif
+
+// The fields written, in the order of Output::vecs. Each becomes dataset /<name> of
+// shape (N, bs), or (N) for bs = 1; VecView adds no further dimension.
+static const struct {
+  const char *name;
+  PetscInt    bs;
+} fields[] = {
+  {FIELD_X,     3},
+  {FIELD_V,     3},
+  {FIELD_RHO,   1},
+  {FIELD_P,     1},
+  {FIELD_M,     1},
+  {FIELD_KIND,  1}, // the integer fields are scalars: Output::buf holds one entry per particle
+  {FIELD_GROUP, 1},
+  {FIELD_GID,   1},
+};
+static constexpr size_t nfields = sizeof(fields) / sizeof(fields[0]);
+static_assert(nfields == sizeof(((Output *)nullptr)->vecs) / sizeof(Vec), "one Vec per field");
+
+// Rank 0 only: creates dir and its parents and checks a file can be made in it.
+// Returns 0 or an errno value.
+static int MakeWritableDir(const char *dir)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return ec.value();
+  const std::string probe = std::string(dir) + "/.sph_write_probe";
+  std::FILE        *fp    = std::fopen(probe.c_str(), "w");
+  if (!fp) return errno;
+  if (std::fclose(fp) || std::remove(probe.c_str())) return errno;
+  return 0;
+}
+
+PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out)
+{
+  PetscMPIInt rank;
+  int         err = 0;
+
+  PetscFunctionBeginUser;
+  *out = Output{}; // count 0 and next 0: the first snapshot is at t = 0
+  PetscCall(PetscStrncpy(out->dir, "output", sizeof(out->dir)));
+  out->interval = 0.01;
+  out->nlocal   = -1;
+  PetscOptionsBegin(comm, NULL, "Output options", NULL);
+  PetscCall(PetscOptionsString("-sph_output_dir", "Folder for the snapshots and particles.xdmf, created with its parents (default output)", "OutputSetFromOptions", out->dir, out->dir, sizeof(out->dir), NULL));
+  PetscCall(PetscOptionsReal("-sph_output_interval", "Time between snapshots [s] (<= 0: first and last only; default 0.01)", "OutputSetFromOptions", out->interval, &out->interval, NULL));
+  PetscOptionsEnd();
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) err = MakeWritableDir(out->dir);
+  // Every rank must fail, not only rank 0, or the others would hang in the first collective.
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "cannot write output folder %s: %s", out->dir, std::strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Makes the Vecs and buffer for n local particles unless they already fit.
+static PetscErrorCode OutputSetUpVecs(Output *out, MPI_Comm comm, PetscInt n)
+{
+  int changed = n != out->nlocal;
+
+  PetscFunctionBeginUser;
+  // Vec creation is collective and fixes the global layout, so if any rank's count changed
+  // every rank rebuilds.
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &changed, 1, MPI_INT, MPI_LOR, comm));
+  if (!changed) PetscFunctionReturn(PETSC_SUCCESS);
+  for (size_t k = 0; k < nfields; k++) {
+    PetscCall(VecDestroy(&out->vecs[k]));
+    // No storage of its own: the swarm's array (or buf) is placed in at each write.
+    PetscCall(VecCreateMPIWithArray(comm, fields[k].bs, n * fields[k].bs, PETSC_DECIDE, NULL, &out->vecs[k]));
+    PetscCall(PetscObjectSetName((PetscObject)out->vecs[k], fields[k].name));
+  }
+  PetscCall(PetscFree(out->buf));
+  PetscCall(PetscMalloc1(n, &out->buf));
+  out->nlocal = n;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+template <class T>
+static void ToScalar(const void *a, PetscInt n, PetscScalar *s)
+{
+  for (PetscInt i = 0; i < n; i++) s[i] = (PetscScalar)((const T *)a)[i];
+}
+
+// Writes every field of the local particles as datasets of the open file.
+static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer)
+{
+  const PetscInt n = out->nlocal;
+
+  PetscFunctionBeginUser;
+  for (size_t k = 0; k < nfields; k++) {
+    PetscInt      bs;
+    PetscDataType type;
+    void         *data;
+
+    PetscCall(DMSwarmGetField(sw, fields[k].name, &bs, &type, &data));
+    PetscCheck(bs == fields[k].bs, PETSC_COMM_SELF, PETSC_ERR_PLIB, "field %s has block size %" PetscInt_FMT ", output expects %" PetscInt_FMT, fields[k].name, bs, fields[k].bs);
+    switch (type) {
+    case PETSC_REAL:
+      PetscCall(VecPlaceArray(out->vecs[k], (const PetscScalar *)data));
+      break;
+    // Integers go out as doubles: exact below 2^53.
+    case PETSC_INT:
+      ToScalar<PetscInt>(data, n, out->buf);
+      PetscCall(VecPlaceArray(out->vecs[k], out->buf));
+      break;
+    case PETSC_INT64:
+      ToScalar<PetscInt64>(data, n, out->buf);
+      PetscCall(VecPlaceArray(out->vecs[k], out->buf));
+      break;
+    default:
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "field %s has a type output cannot write", fields[k].name);
+    }
+    PetscCall(VecView(out->vecs[k], viewer));
+    PetscCall(VecResetArray(out->vecs[k]));
+    PetscCall(DMSwarmRestoreField(sw, fields[k].name, &bs, &type, &data));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Rank 0 only: writes the XDMF index of the first nsnap snapshots to a temporary file and
+// renames it over the old one, so a crash never leaves a half-written index. Returns 0 or an
+// errno value. The Polyvertex topology has no connectivity array: XDMF 2 readers number the
+// vertices themselves, so the files need not store one.
+static int WriteXdmf(const Output *out, PetscInt nsnap)
+{
+  const std::string path = std::string(out->dir) + "/particles.xdmf";
+  const std::string tmp  = path + ".tmp";
+  std::FILE        *fp   = std::fopen(tmp.c_str(), "w");
+
+  if (!fp) return errno;
+  std::fprintf(fp, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n  <Domain>\n");
+  std::fprintf(fp, "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  for (PetscInt s = 0; s < nsnap; s++) {
+    const long long N = (long long)out->npoints[s];
+    char            file[48];
+
+    std::snprintf(file, sizeof(file), "particles_%06lld.h5", (long long)s);
+    std::fprintf(fp, "      <Grid Name=\"particles\" GridType=\"Uniform\">\n");
+    std::fprintf(fp, "        <Time Value=\"%.16g\"/>\n", (double)out->times[s]);
+    std::fprintf(fp, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\"/>\n", N);
+    std::fprintf(fp, "        <Geometry GeometryType=\"XYZ\">\n");
+    std::fprintf(fp, "          <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", N, (int)sizeof(PetscScalar), file, FIELD_X);
+    std::fprintf(fp, "        </Geometry>\n");
+    for (size_t k = 0; k < nfields; k++) {
+      const bool vector = fields[k].bs == 3;
+      char       dims[48];
+
+      if (vector) std::snprintf(dims, sizeof(dims), "%lld 3", N);
+      else std::snprintf(dims, sizeof(dims), "%lld", N);
+      std::fprintf(fp, "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", fields[k].name, vector ? "Vector" : "Scalar");
+      std::fprintf(fp, "          <DataItem Dimensions=\"%s\" NumberType=\"Float\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", dims, (int)sizeof(PetscScalar), file, fields[k].name);
+      std::fprintf(fp, "        </Attribute>\n");
+    }
+    std::fprintf(fp, "      </Grid>\n");
+  }
+  std::fprintf(fp, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+  // fclose flushes, so it reports write errors (a full disk) that fprintf buffered.
+  const bool failed = std::ferror(fp);
+  if (std::fclose(fp) || failed) return errno ? errno : EIO;
+  if (std::rename(tmp.c_str(), path.c_str())) return errno;
+  return 0;
+}
+
+PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step)
+{
+  MPI_Comm    comm;
+  PetscMPIInt rank;
+  PetscInt    n, N;
+  PetscViewer viewer;
+  char        name[PETSC_MAX_PATH_LEN];
+  int         err = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SPH_Output, sw, 0, 0, 0));
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  PetscCall(DMSwarmGetSize(sw, &N));
+  PetscCall(OutputSetUpVecs(out, comm, n));
+
+  PetscCall(PetscSNPrintf(name, sizeof(name), "%s/particles_%06" PetscInt_FMT ".h5", out->dir, out->count));
+  PetscCall(PetscViewerHDF5Open(comm, name, FILE_MODE_WRITE, &viewer));
+  PetscCall(OutputWriteFields(out, sw, viewer));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "time", PETSC_REAL, &t));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "step", PETSC_INT, &step));
+  PetscCall(PetscViewerDestroy(&viewer));
+
+  if (out->count == out->cap) {
+    out->cap = out->cap ? 2 * out->cap : 16;
+    PetscCall(PetscRealloc(sizeof(PetscReal) * out->cap, &out->times));
+    PetscCall(PetscRealloc(sizeof(PetscInt) * out->cap, &out->npoints));
+  }
+  out->times[out->count]   = t;
+  out->npoints[out->count] = N;
+  if (rank == 0) err = WriteXdmf(out, out->count + 1);
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "cannot write %s/particles.xdmf: %s", out->dir, std::strerror(err));
+  PetscCall(PetscPrintf(comm, "output %" PetscInt_FMT ": t = %f s, step %" PetscInt_FMT ", %" PetscInt_FMT " particles -> %s\n", out->count, (double)t, step, N, name));
+
+  out->count++;
+  // Skip output times the step overshot entirely rather than writing a burst to catch up.
+  if (out->interval > 0) {
+    do out->next += out->interval;
+    while (out->next <= t);
+  } else out->next = PETSC_MAX_REAL; // the last snapshot is forced by the caller
+  PetscCall(PetscLogEventEnd(SPH_Output, sw, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode OutputDestroy(Output *out)
+{
+  PetscFunctionBeginUser;
+  for (size_t k = 0; k < nfields; k++) PetscCall(VecDestroy(&out->vecs[k]));
+  PetscCall(PetscFree(out->buf));
+  PetscCall(PetscFree(out->times));
+  PetscCall(PetscFree(out->npoints));
+  out->cap    = 0;
+  out->nlocal = -1;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
