@@ -1,1 +1,42 @@
-# tests added below
+# Unit and parallel tests. MPI tests run through mpiexec with --oversubscribe (more ranks than
+# cores) and, as CI runs as root, with Open MPI's permission to do so.
+set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+set(SPH_OPTS -skip_petscrc)
+# Debian's python3 has numpy, h5py and matplotlib; a pyenv python3 first in PATH may not.
+find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SPH_PYTHON NAMES python3)
+
+foreach(t kernel halo parallel)
+  add_executable(test_${t} test_${t}.cpp)
+  target_link_libraries(test_${t} PRIVATE sphcore)
+endforeach()
+
+# sph_mpi_test(NAME RANKS COMMAND ARGS...)
+function(sph_mpi_test name np)
+  add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS} ${ARGN} ${SPH_OPTS})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS ${np})
+endfunction()
+
+sph_mpi_test(kernel 1 $<TARGET_FILE:test_kernel>)
+
+# Halo and neighbours against brute force: slices on 1-4 ranks, and other layouts.
+foreach(np 1 2 3 4)
+  sph_mpi_test(halo_np${np} ${np} $<TARGET_FILE:test_halo>)
+endforeach()
+sph_mpi_test(halo_boxes_np4 4 $<TARGET_FILE:test_halo> -da_processors_x 2 -da_processors_y 2 -da_processors_z 1)
+sph_mpi_test(halo_zslabs_np3 3 $<TARGET_FILE:test_halo> -da_processors_x 1 -da_processors_y 1 -da_processors_z 3)
+
+# RHS and a 300-step dam break against the 1-rank run; conservation across migrations.
+# A low, wide column that spans the rank borders of every layout.
+set(SMALL_DAM -sph_dp 0.00714375 -sph_fluid_box 0,0,0,0.2,0.02286,0.06 -ts_max_steps 300 -sph_output_interval 0 -sph_probe_interval 0)
+foreach(np 1 2 3 4)
+  sph_mpi_test(parallel_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_np${np})
+endforeach()
+sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
+sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
+
+# The dam break at CI resolution against Martin & Moyce (1952) and Koshizuka & Oka (1996).
+sph_mpi_test(dambreak_run 2 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/dam_break_ci.opts -sph_output_dir dambreak_ci)
+set_tests_properties(dambreak_run PROPERTIES FIXTURES_SETUP dambreak)
+add_test(NAME dambreak_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_ci/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_ci/front.png)
+set_tests_properties(dambreak_front PROPERTIES FIXTURES_REQUIRED dambreak)

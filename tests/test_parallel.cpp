@@ -1,0 +1,176 @@
+// The same simulation on this communicator and on rank 0 alone must agree:
+//  1. the RHS of a perturbed state (random velocities, densities and displacements) on every
+//     owned particle equals the 1-rank RHS;
+//  2. after -ts_max_steps steps from that state (a dam break with migrations) the particle count, the total
+//     mass and the set of global ids are unchanged, and the state equals the 1-rank state.
+// Prints the largest relative differences and whether they are bitwise zero.
+#include "sph/sim.h"
+#include "sph/log.h"
+#include <map>
+#include <random>
+#include <vector>
+
+// (gid -> STATE_DOF values) of a distributed array, gathered on rank 0.
+static PetscErrorCode Gather(Sim *sim, Vec V, std::map<PetscInt64, std::vector<PetscReal>> &out)
+{
+  PetscMPIInt      size, rank;
+  const PetscReal *v;
+  PetscInt         n = sim->nown;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
+  PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
+  std::vector<PetscMPIInt> counts(size), displs(size), counts7(size), displs7(size);
+  PetscMPIInt              nn = (PetscMPIInt)n;
+  PetscCallMPI(MPI_Gather(&nn, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, sim->comm));
+  PetscMPIInt total = 0;
+  for (PetscMPIInt r = 0; r < size; r++) {
+    displs[r]  = total;
+    counts7[r] = STATE_DOF * counts[r];
+    displs7[r] = STATE_DOF * total;
+    total += counts[r];
+  }
+  std::vector<PetscInt64> gids(rank ? 0 : total);
+  std::vector<PetscReal>  vals(rank ? 0 : STATE_DOF * total);
+  PetscCall(VecGetArrayRead(V, &v));
+  PetscCallMPI(MPI_Gatherv(sim->own_gid, nn, MPIU_INT64, gids.data(), counts.data(), displs.data(), MPIU_INT64, 0, sim->comm));
+  PetscCallMPI(MPI_Gatherv(v, STATE_DOF * nn, MPIU_REAL, vals.data(), counts7.data(), displs7.data(), MPIU_REAL, 0, sim->comm));
+  PetscCall(VecRestoreArrayRead(V, &v));
+  out.clear();
+  for (PetscMPIInt i = 0; i < (rank ? 0 : total); i++) out[gids[i]] = std::vector<PetscReal>(&vals[STATE_DOF * i], &vals[STATE_DOF * (i + 1)]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Largest difference of each of position, velocity and density, relative to the largest value.
+static void Compare(const std::map<PetscInt64, std::vector<PetscReal>> &a, const std::map<PetscInt64, std::vector<PetscReal>> &b, PetscReal rel[3], PetscBool *same_ids)
+{
+  PetscReal diff[3] = {0, 0, 0}, scale[3] = {0, 0, 0};
+  *same_ids         = (PetscBool)(a.size() == b.size());
+  for (const auto &[g, va] : a) {
+    auto it = b.find(g);
+    if (it == b.end()) {
+      *same_ids = PETSC_FALSE;
+      continue;
+    }
+    for (PetscInt c = 0; c < STATE_DOF; c++) {
+      const PetscInt q = c < 3 ? 0 : (c < 6 ? 1 : 2);
+      diff[q]          = PetscMax(diff[q], std::fabs(va[c] - it->second[c]));
+      scale[q]         = PetscMax(scale[q], std::fabs(va[c]));
+    }
+  }
+  for (PetscInt q = 0; q < 3; q++) rel[q] = scale[q] > 0 ? diff[q] / scale[q] : diff[q];
+}
+
+// Random velocity, density and displacement drawn from the global id, so every layout gets the same.
+static PetscErrorCode Perturb(Sim *sim)
+{
+  PetscReal *u;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArray(sim->U, &u));
+  for (PetscInt i = 0; i < sim->nown; i++) {
+    if (sim->own_kind[i] != KIND_FLUID) continue;
+    std::mt19937_64                        gen((unsigned long long)sim->own_gid[i] * 7919ULL + 17ULL);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (PetscInt d = 0; d < 3; d++) u[STATE_DOF * i + d] += 0.2 * sim->geo.dp * U(gen);
+    for (PetscInt d = 3; d < 6; d++) u[STATE_DOF * i + d] = 0.5 * U(gen);
+    u[STATE_DOF * i + 6] *= 1 + 0.01 * U(gen);
+  }
+  PetscCall(VecRestoreArray(sim->U, &u));
+  PetscCall(SimRebuild(sim, 0, 0.0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+typedef struct {
+  std::map<PetscInt64, std::vector<PetscReal>> rhs, state;
+  PetscInt                                     n0, n1, migrated;
+  PetscReal                                    m0, m1;
+} Result;
+
+static PetscErrorCode TotalMass(Sim *sim, PetscInt *n, PetscReal *m)
+{
+  PetscReal loc = 0;
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0; i < sim->nown; i++) loc += sim->own_m[i];
+  PetscCall(MPIU_Allreduce(&loc, m, 1, MPIU_REAL, MPI_SUM, sim->comm));
+  PetscCall(DMSwarmGetSize(sim->sw, n));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode RunCase(MPI_Comm comm, const char *outdir, Result *res)
+{
+  Sim         sim;
+  Vec         F;
+  PetscMPIInt rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(PetscOptionsSetValue(NULL, "-sph_output_dir", outdir));
+  // 1. RHS of a perturbed state.
+  PetscCall(SimCreate(comm, &sim));
+  PetscCall(Perturb(&sim));
+  PetscCall(VecDuplicate(sim.U, &F));
+  PetscCall(SimComputeRHS(&sim, sim.U, F));
+  PetscCall(Gather(&sim, F, res->rhs));
+  PetscCall(VecDestroy(&F));
+  PetscCall(SimDestroy(&sim));
+  // 2. A run from the perturbed state: particles cross rank borders in every layout.
+  PetscCall(SimCreate(comm, &sim));
+  PetscCall(Perturb(&sim));
+  PetscCall(TotalMass(&sim, &res->n0, &res->m0));
+  std::map<PetscInt64, PetscMPIInt> owner0;
+  for (PetscInt i = 0; i < sim.nown; i++) owner0[sim.own_gid[i]] = rank;
+  PetscCall(SimRun(&sim));
+  PetscCall(TotalMass(&sim, &res->n1, &res->m1));
+  PetscInt moved = 0;
+  for (PetscInt i = 0; i < sim.nown; i++) moved += owner0.count(sim.own_gid[i]) ? 0 : 1; // arrived from another rank
+  PetscCall(MPIU_Allreduce(&moved, &res->migrated, 1, MPIU_INT, MPI_SUM, comm));
+  PetscCall(Gather(&sim, sim.U, res->state));
+  PetscCall(SimDestroy(&sim));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscMPIInt size, rank;
+  Result      par, ser;
+  PetscInt    fails = 0;
+  char        dir[PETSC_MAX_PATH_LEN] = "test_parallel_output";
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(SphLogRegister());
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test_dir", dir, sizeof(dir), NULL));
+  char pdir[PETSC_MAX_PATH_LEN + 8], sdir[PETSC_MAX_PATH_LEN + 8];
+  PetscCall(PetscSNPrintf(pdir, sizeof(pdir), "%s/ranks", dir));
+  PetscCall(PetscSNPrintf(sdir, sizeof(sdir), "%s/serial", dir));
+  PetscCall(RunCase(PETSC_COMM_WORLD, pdir, &par));
+  if (rank == 0) {
+    // The reference: the same case on one rank, default layout.
+    PetscCall(PetscOptionsClearValue(NULL, "-da_processors_x"));
+    PetscCall(PetscOptionsClearValue(NULL, "-da_processors_y"));
+    PetscCall(PetscOptionsClearValue(NULL, "-da_processors_z"));
+    PetscCall(RunCase(PETSC_COMM_SELF, sdir, &ser));
+    PetscReal rel[3];
+    PetscBool ids;
+    Compare(ser.rhs, par.rhs, rel, &ids);
+    PetscBool ok = (PetscBool)(ids && rel[0] <= 1e-12 && rel[1] <= 1e-12 && rel[2] <= 1e-12);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "RHS on %d ranks vs 1 rank, max relative difference: dx/dt %.3e, dv/dt %.3e, drho/dt %.3e (%s)  %s\n", size, (double)rel[0], (double)rel[1], (double)rel[2], rel[0] + rel[1] + rel[2] == 0 ? "bitwise equal" : "not bitwise", ok ? "ok" : "FAIL"));
+    fails += !ok;
+    Compare(ser.state, par.state, rel, &ids);
+    ok = (PetscBool)(ids && rel[0] <= 1e-10 && rel[1] <= 1e-10 && rel[2] <= 1e-10);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "state after the run on %d ranks vs 1 rank, max relative difference: position %.3e, velocity %.3e, density %.3e (%s)  %s\n", size, (double)rel[0], (double)rel[1], (double)rel[2], rel[0] + rel[1] + rel[2] == 0 ? "bitwise equal" : "not bitwise", ok ? "ok" : "FAIL"));
+    fails += !ok;
+    ok = (PetscBool)(par.n0 == par.n1 && par.m0 == par.m1 && ids && (PetscInt)par.state.size() == par.n0);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "conservation on %d ranks: particles %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g kg, global ids %s  %s\n", size, par.n0, par.n1, (double)par.m0, (double)par.m1, ids ? "unchanged" : "CHANGED", ok ? "ok" : "FAIL"));
+    fails += !ok;
+    ok = (PetscBool)(size == 1 || par.migrated > 0);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles that changed rank during the run: %" PetscInt_FMT "  %s\n", par.migrated, ok ? "ok" : "FAIL (the test needs migrations)"));
+    fails += !ok;
+  }
+  PetscCallMPI(MPI_Bcast(&fails, 1, MPIU_INT, 0, PETSC_COMM_WORLD));
+  PetscCall(PetscFinalize());
+  return fails ? 1 : 0;
+}
