@@ -174,10 +174,17 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   }
   PetscCall(SortParticles(sim));
 
-  // A new state vector of the new local size.
-  PetscCall(VecDestroy(&sim->U));
-  PetscCall(VecCreateMPI(sim->comm, STATE_DOF * n, PETSC_DETERMINE, &sim->U));
-  PetscCall(PetscObjectSetName((PetscObject)sim->U, "state"));
+  // A new state vector only if some rank's particle count changed.
+  PetscInt  nold = -1;
+  PetscBool same, same_loc;
+  if (sim->U) PetscCall(VecGetLocalSize(sim->U, &nold));
+  same_loc = (PetscBool)(nold == STATE_DOF * n);
+  PetscCall(MPIU_Allreduce(&same_loc, &same, 1, MPIU_BOOL, MPI_LAND, sim->comm));
+  if (!same) {
+    PetscCall(VecDestroy(&sim->U));
+    PetscCall(VecCreateMPI(sim->comm, STATE_DOF * n, PETSC_DETERMINE, &sim->U));
+    PetscCall(PetscObjectSetName((PetscObject)sim->U, "state"));
+  }
   PetscCall(VecGetArrayWrite(sim->U, &u));
   PetscCall(ParticlesGetFields(sim->sw, &f));
   for (PetscInt i = 0; i < n; i++) {
@@ -197,7 +204,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(VecRestoreArrayWrite(sim->U, &u));
   sim->nrebuild++;
 
-  if (sim->ts) { // the TS keeps its time, step and dt; its work vectors are remade at the new size
+  if (sim->ts && !same) { // the TS keeps its time, step and dt; its work vectors are remade at the new size
     PetscReal time, dt;
     PetscInt  steps;
     DM        tsdm;

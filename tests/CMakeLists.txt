@@ -40,3 +40,24 @@ sph_mpi_test(dambreak_run 2 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DI
 set_tests_properties(dambreak_run PROPERTIES FIXTURES_SETUP dambreak)
 add_test(NAME dambreak_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_ci/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_ci/front.png)
 set_tests_properties(dambreak_front PROPERTIES FIXTURES_REQUIRED dambreak)
+
+# Time integration through PETSc TS: a free-falling cube's centre of mass.
+add_executable(test_freefall test_freefall.cpp)
+target_link_libraries(test_freefall PRIVATE sphcore)
+set(FREEFALL -sph_tank 0 -sph_fluid_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
+    -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir freefall_output -test_dt 1e-4)
+sph_mpi_test(freefall_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type euler -test_order 1)
+sph_mpi_test(freefall_rk2a 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type 2a -test_exact)
+sph_mpi_test(freefall_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 0.5 -test_exact)
+sph_mpi_test(freefall_midpoint_theta 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
+
+# A particle leaving the domain is reported, then removed or (-sph_outside error) stops the run.
+set(FALLOUT -sph_tank 0 -sph_fluid_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1
+    -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir fallout_output)
+add_test(NAME outside_error COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail
+  --regex "particle [0-9]+ \\(kind 0\\) left the domain at step [0-9]+, t = [0-9.e-]+ s: position" --regex "particles left the domain"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${FALLOUT} -sph_outside error ${SPH_OPTS})
+add_test(NAME outside_remove COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py
+  --regex "left the domain at step" --regex "removed [0-9]+ particles that left the domain" --regex "[1-9][0-9]* particles removed"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:sph> ${FALLOUT} -sph_outside remove ${SPH_OPTS})
+set_tests_properties(outside_error outside_remove PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")

@@ -10,12 +10,11 @@
 #include <random>
 #include <vector>
 
-// (gid -> STATE_DOF values) of a distributed array, gathered on rank 0.
-static PetscErrorCode Gather(Sim *sim, Vec V, std::map<PetscInt64, std::vector<PetscReal>> &out)
+// (gid -> dof values) of an array over the owned particles, gathered on rank 0.
+static PetscErrorCode Gather(Sim *sim, const PetscReal *v, PetscMPIInt dof, std::map<PetscInt64, std::vector<PetscReal>> &out)
 {
-  PetscMPIInt      size, rank;
-  const PetscReal *v;
-  PetscInt         n = sim->nown;
+  PetscMPIInt size, rank;
+  PetscInt    n = sim->nown;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
@@ -26,18 +25,16 @@ static PetscErrorCode Gather(Sim *sim, Vec V, std::map<PetscInt64, std::vector<P
   PetscMPIInt total = 0;
   for (PetscMPIInt r = 0; r < size; r++) {
     displs[r]  = total;
-    counts7[r] = STATE_DOF * counts[r];
-    displs7[r] = STATE_DOF * total;
+    counts7[r] = dof * counts[r];
+    displs7[r] = dof * total;
     total += counts[r];
   }
   std::vector<PetscInt64> gids(rank ? 0 : total);
-  std::vector<PetscReal>  vals(rank ? 0 : STATE_DOF * total);
-  PetscCall(VecGetArrayRead(V, &v));
+  std::vector<PetscReal>  vals(rank ? 0 : dof * total);
   PetscCallMPI(MPI_Gatherv(sim->own_gid, nn, MPIU_INT64, gids.data(), counts.data(), displs.data(), MPIU_INT64, 0, sim->comm));
-  PetscCallMPI(MPI_Gatherv(v, STATE_DOF * nn, MPIU_REAL, vals.data(), counts7.data(), displs7.data(), MPIU_REAL, 0, sim->comm));
-  PetscCall(VecRestoreArrayRead(V, &v));
+  PetscCallMPI(MPI_Gatherv(v, dof * nn, MPIU_REAL, vals.data(), counts7.data(), displs7.data(), MPIU_REAL, 0, sim->comm));
   out.clear();
-  for (PetscMPIInt i = 0; i < (rank ? 0 : total); i++) out[gids[i]] = std::vector<PetscReal>(&vals[STATE_DOF * i], &vals[STATE_DOF * (i + 1)]);
+  for (PetscMPIInt i = 0; i < (rank ? 0 : total); i++) out[gids[i]] = std::vector<PetscReal>(&vals[dof * i], &vals[dof * (i + 1)]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -87,14 +84,28 @@ typedef struct {
   PetscReal                                    m0, m1;
 } Result;
 
+// Particle count and total mass, summed on rank 0 in global-id order so that the sum does
+// not depend on where the particles are.
 static PetscErrorCode TotalMass(Sim *sim, PetscInt *n, PetscReal *m)
 {
-  PetscReal loc = 0;
+  std::map<PetscInt64, std::vector<PetscReal>> mass;
 
   PetscFunctionBeginUser;
-  for (PetscInt i = 0; i < sim->nown; i++) loc += sim->own_m[i];
-  PetscCall(MPIU_Allreduce(&loc, m, 1, MPIU_REAL, MPI_SUM, sim->comm));
+  PetscCall(Gather(sim, sim->own_m, 1, mass));
+  *m = 0;
+  for (const auto &[g, v] : mass) *m += v[0];
   PetscCall(DMSwarmGetSize(sim->sw, n));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode GatherVec(Sim *sim, Vec V, std::map<PetscInt64, std::vector<PetscReal>> &out)
+{
+  const PetscReal *v;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(V, &v));
+  PetscCall(Gather(sim, v, STATE_DOF, out));
+  PetscCall(VecRestoreArrayRead(V, &v));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -112,7 +123,7 @@ static PetscErrorCode RunCase(MPI_Comm comm, const char *outdir, Result *res)
   PetscCall(Perturb(&sim));
   PetscCall(VecDuplicate(sim.U, &F));
   PetscCall(SimComputeRHS(&sim, sim.U, F));
-  PetscCall(Gather(&sim, F, res->rhs));
+  PetscCall(GatherVec(&sim, F, res->rhs));
   PetscCall(VecDestroy(&F));
   PetscCall(SimDestroy(&sim));
   // 2. A run from the perturbed state: particles cross rank borders in every layout.
@@ -126,7 +137,7 @@ static PetscErrorCode RunCase(MPI_Comm comm, const char *outdir, Result *res)
   PetscInt moved = 0;
   for (PetscInt i = 0; i < sim.nown; i++) moved += owner0.count(sim.own_gid[i]) ? 0 : 1; // arrived from another rank
   PetscCall(MPIU_Allreduce(&moved, &res->migrated, 1, MPIU_INT, MPI_SUM, comm));
-  PetscCall(Gather(&sim, sim.U, res->state));
+  PetscCall(GatherVec(&sim, sim.U, res->state));
   PetscCall(SimDestroy(&sim));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
