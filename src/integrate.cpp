@@ -42,8 +42,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F)
     w->v[3 * s + 1]     = ui[4];
     w->v[3 * s + 2]     = ui[5];
     w->rho[s]           = ui[6];
-    w->p[s]             = PhysicsPressure(ph, ui[6]);
-    w->c[s]             = PhysicsSoundSpeed(ph, ui[6]);
+    PhysicsEOS(ph, ui[6], &w->p[s], &w->c[s]);
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
   }

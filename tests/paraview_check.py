@@ -22,17 +22,19 @@ vertex cell per particle; the Xdmf3 readers give no cells). Checks:
 
 Each check prints "ok" or "FAIL"; the exit status is 1 if any failed.
 
-ParaView's Debian build renders through X only. With no DISPLAY the script runs
-itself again under `xvfb-run -a` (Debian package xvfb) when that exists, so
-`pvbatch tests/paraview_check.py ...` also works headless; set
-PARAVIEW_CHECK_NO_XVFB=1 to skip that. numpy is used when pvbatch's Python has
+ParaView's Debian build renders through X only (no EGL, no OSMesa). With no
+DISPLAY the script starts its own Xvfb (Debian package xvfb) on a free display
+and stops it at the end, so `pvbatch tests/paraview_check.py ...` works
+headless as it is; set PARAVIEW_CHECK_NO_XVFB=1 to skip that. numpy is used when pvbatch's Python has
 it, and pure Python otherwise.
 """
 
 import argparse
 import math
 import os
+import select
 import shutil
+import subprocess
 import sys
 import time
 
@@ -87,25 +89,52 @@ def needs_x():
         return False
 
 
-def maybe_reexec_under_xvfb():
+def _die_with_parent():
+    """In the Xvfb child: get SIGTERM when pvbatch ends, even by a crash."""
+    try:
+        import ctypes
+        import signal
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except Exception:
+        pass
+
+
+def start_xvfb(width, height):
+    """Without a DISPLAY, start a private Xvfb if ParaView needs X; returns it or None."""
     if os.environ.get("DISPLAY") or os.environ.get("PARAVIEW_CHECK_NO_XVFB") == "1":
-        return
+        return None
     if not needs_x():
-        return
-    xvfb = shutil.which("xvfb-run")
+        return None
+    xvfb = shutil.which("Xvfb")
     if not xvfb:
-        print("note: no DISPLAY, ParaView renders through X and xvfb-run is missing "
-              "(apt-get install xvfb); the render check will fail", flush=True)
-        return
-    argv = list(getattr(sys, "orig_argv", []) or [])
-    exe = os.path.realpath("/proc/self/exe") if os.path.exists("/proc/self/exe") else None
-    if not argv or not exe:
-        return
-    os.environ["PARAVIEW_CHECK_NO_XVFB"] = "1"  # once only
-    w, h = IMAGE_SIZE
-    cmd = [xvfb, "-a", "-s", f"-screen 0 {w + 100}x{h + 100}x24", exe] + argv[1:]
-    print("note: no DISPLAY; running again under " + " ".join(cmd[:4]) + " ...", flush=True)
-    os.execv(xvfb, cmd)
+        print("note: no DISPLAY, this ParaView renders through X and Xvfb is missing "
+              "(apt-get install xvfb): the render check will fail", flush=True)
+        return None
+    rfd, wfd = os.pipe()
+    proc = subprocess.Popen(
+        [xvfb, "-displayfd", str(wfd), "-screen", "0", f"{max(width, 1280)}x{max(height, 1024)}x24",
+         "-nolisten", "tcp"],
+        pass_fds=(wfd,), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL, preexec_fn=_die_with_parent)
+    os.close(wfd)
+    num = b""
+    deadline = time.time() + 20
+    while not num.endswith(b"\n") and time.time() < deadline:
+        ready, _, _ = select.select([rfd], [], [], max(deadline - time.time(), 0))
+        if not ready:
+            break
+        chunk = os.read(rfd, 32)
+        if not chunk:
+            break
+        num += chunk
+    os.close(rfd)
+    if not num.strip().isdigit():
+        proc.kill()
+        print("note: Xvfb did not start; the render check will fail", flush=True)
+        return None
+    os.environ["DISPLAY"] = ":" + num.decode().strip()
+    print(f"note: no DISPLAY; started Xvfb on {os.environ['DISPLAY']}", flush=True)
+    return proc
 
 
 def values(arr):
@@ -172,7 +201,8 @@ def background_fraction(png):
 
 def main(argv):
     args = parse_args(argv)
-    maybe_reexec_under_xvfb()
+    global XVFB
+    XVFB = start_xvfb(*IMAGE_SIZE)
 
     from paraview import servermanager
     from paraview.simple import (XDMFReader, ForceTime, GetActiveViewOrCreate, Show,
@@ -320,5 +350,26 @@ def main(argv):
     return 1 if failures else 0
 
 
+XVFB = None
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        rc = main(sys.argv[1:])
+    except SystemExit as e:  # argparse: --help, usage errors
+        rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
+    except Exception:
+        import traceback
+        traceback.print_exc()
+        print("FAIL: the check script raised", flush=True)
+        rc = 1
+    if XVFB is not None:
+        XVFB.terminate()
+        try:
+            XVFB.wait(timeout=5)
+        except Exception:
+            XVFB.kill()
+    # sys.exit() from pvbatch with a render view alive ends in an X error (GLXBadContext) and
+    # exit status 1 or an abort, whatever the status asked for: leave without the teardown.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(rc)

@@ -22,18 +22,32 @@ typedef struct {
 PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax);
 PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer);
 
+// (rho/rho0)^gamma; gamma = 7 (water, the default) by multiplications, as pow() would cost
+// as much as a particle's whole neighbour loop.
+static inline PetscReal PhysicsDensityRatioPow(const Physics *ph, PetscReal rho)
+{
+  const PetscReal x = rho / ph->rho0;
+  if (ph->gamma == 7.0) {
+    const PetscReal x2 = x * x;
+    return x2 * x2 * x2 * x;
+  }
+  return std::pow(x, ph->gamma);
+}
 static inline PetscReal PhysicsPressure(const Physics *ph, PetscReal rho)
 {
-  return ph->B * (std::pow(rho / ph->rho0, ph->gamma) - 1.0);
+  return ph->B * (PhysicsDensityRatioPow(ph, rho) - 1.0);
 }
 // Inverse of the EOS: the density that gives pressure p.
 static inline PetscReal PhysicsDensity(const Physics *ph, PetscReal p)
 {
   return ph->rho0 * std::pow(1.0 + p / ph->B, 1.0 / ph->gamma);
 }
-static inline PetscReal PhysicsSoundSpeed(const Physics *ph, PetscReal rho)
+// Pressure and speed of sound c = c0 (rho/rho0)^((gamma-1)/2) together, sharing the power.
+static inline void PhysicsEOS(const Physics *ph, PetscReal rho, PetscReal *p, PetscReal *c)
 {
-  return ph->c0 * std::pow(rho / ph->rho0, 0.5 * (ph->gamma - 1.0));
+  const PetscReal xg = PhysicsDensityRatioPow(ph, rho);
+  *p                 = ph->B * (xg - 1.0);
+  *c                 = ph->c0 * std::sqrt(xg * ph->rho0 / rho);
 }
 
 // What one neighbour j adds to particle i.
