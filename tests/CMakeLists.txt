@@ -61,3 +61,6 @@ add_test(NAME outside_remove COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/e
   --regex "left the domain at step" --regex "removed [0-9]+ particles that left the domain" --regex "[1-9][0-9]* particles removed"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:sph> ${FALLOUT} -sph_outside remove ${SPH_OPTS})
 set_tests_properties(outside_error outside_remove PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+
+# Geometry and prescribed motion.
+include(${CMAKE_CURRENT_SOURCE_DIR}/geometry.cmake OPTIONAL)

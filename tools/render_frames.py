@@ -14,10 +14,10 @@ small grey points, and the snapshot's time on each frame. More:
     pvbatch tools/render_frames.py out/particles.xdmf out/frames --times all --view xy \\
         --field pressure --range 0,2000 --animation out/dam_break.gif
 
-Views (the camera looks along the direction named, parallel projection except
-iso): xz looks along +y with x to the right and z up (the side of a dam break
-in the x-z plane); xy looks down -z, x right, y up; yz looks along -x, y right,
-z up; iso looks from the -y side, above and at the x end. The walls on the
+Views (parallel projection): xz looks along +y with x to the right and z up
+(the side of a dam break in the x-z plane); xy looks down -z, x right, y up;
+yz looks along -x, y right, z up; iso looks down from the -y side and the x
+end, x to the right. The walls on the
 camera's side of the tank's middle are cut away so they do not hide the fluid
 (--all-walls keeps them); --fluid-only leaves the walls out.
 
@@ -347,15 +347,9 @@ def main(argv):
     half_d = max(abs(_dot(c, direction)) for c in corners)
     # Half the height of the image in m at the focal point.
     half_img = 1.04 * max(half_h / (y1 - y0), half_w / ((x1 - x0) * w / h))
-    if args.view == "iso":
-        view.CameraParallelProjection = 0
-        view.CameraViewAngle = 30
-        dist = half_img / math.tan(math.radians(15)) + half_d
-        scale = None
-    else:
-        view.CameraParallelProjection = 1
-        dist = 2 * diag
-        scale = half_img
+    view.CameraParallelProjection = 1
+    dist = 2 * diag + half_d
+    scale = half_img
     # Move the focal point so that the scene's centre lands in the middle of that part.
     sx = (0.5 - (x0 + x1) / 2) * 2 * half_img * w / h
     sy = (0.5 - (y0 + y1) / 2) * 2 * half_img
@@ -393,7 +387,7 @@ def main(argv):
     bar.LabelColor = TEXT
     bar.TitleFontSize = 20
     bar.LabelFontSize = 18
-    bar.RangeLabelFormat = "%-#.3g"
+    bar.RangeLabelFormat = "%.4g"
     bar.WindowLocation = "Any Location"
     bar.Orientation = "Vertical"
     bar.Position = [x1 + 0.04, 0.15]

@@ -14,11 +14,12 @@ enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2 };
 #define FIELD_KIND  "kind"     // PetscInt: ParticleKind
 #define FIELD_GROUP "group"    // PetscInt: the object the particle was made by
 #define FIELD_GID   "id"       // PetscInt64: global id, never changes
+#define FIELD_X0    "initial_position" // 3 reals: where the particle was at t = 0 (prescribed motion)
 
 // Raw access to every field of the local particles, checked out together.
 typedef struct {
   PetscInt    n;
-  PetscReal  *x, *v, *rho, *p, *m;
+  PetscReal  *x, *v, *rho, *p, *m, *x0;
   PetscInt   *kind, *group, *rank;
   PetscInt64 *gid;
 } ParticleFields;
