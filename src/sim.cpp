@@ -107,6 +107,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   PetscCall(SimSetUpTS(sim));
   PetscCall(OutputSetFromOptions(comm, &sim->out));
   PetscCall(ProbesSetFromOptions(comm, &sim->geo, sim->out.dir, &sim->probes));
+  PetscCall(MonitorSetFromOptions(comm, &sim->mon));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -222,35 +223,6 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Largest displacement since the last rebuild; a non-finite state value is reported.
-static PetscErrorCode CheckState(Sim *sim, PetscInt step, PetscReal t, PetscReal *dmax)
-{
-  const PetscReal *u;
-  PetscReal        loc[2] = {0, 0}, glob[2];
-  PetscInt         bad    = -1;
-
-  PetscFunctionBeginUser;
-  PetscCall(VecGetArrayRead(sim->U, &u));
-  for (PetscInt i = 0; i < sim->nown; i++) {
-    const PetscReal *ui = &u[STATE_DOF * i];
-    PetscReal        d2 = 0;
-    for (PetscInt d = 0; d < 3; d++) d2 += (ui[d] - sim->xref[3 * i + d]) * (ui[d] - sim->xref[3 * i + d]);
-    PetscReal sumv = d2 + ui[3] + ui[4] + ui[5] + ui[6];
-    if (!std::isfinite(sumv) && bad < 0) bad = i;
-    loc[0] = PetscMax(loc[0], d2);
-  }
-  if (bad >= 0) {
-    const PetscReal *ui = &u[STATE_DOF * bad];
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "non-finite state at step %" PetscInt_FMT ", t = %g s: particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") position (%g, %g, %g), velocity (%g, %g, %g), density %g\n", step, (double)t, sim->own_gid[bad], sim->own_kind[bad], (double)ui[0], (double)ui[1], (double)ui[2], (double)ui[3], (double)ui[4], (double)ui[5], (double)ui[6]));
-    loc[1] = 1;
-  }
-  PetscCall(VecRestoreArrayRead(sim->U, &u));
-  PetscCall(MPIU_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, sim->comm));
-  PetscCheck(glob[1] == 0, sim->comm, PETSC_ERR_FP, "the solution blew up at step %" PetscInt_FMT ", t = %g s (see above): reduce -sph_cfl or -sph_dt", step, (double)t);
-  *dmax = std::sqrt(glob[0]);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 // Output and probes due at time t.
 static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool last)
 {
@@ -269,7 +241,8 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
 
 PetscErrorCode SimRun(Sim *sim)
 {
-  PetscReal t_end, t = 0, dt, disp;
+  PetscReal  t_end, t = 0, dt = 0;
+  StepStatus st;
   PetscInt  max_steps, step = 0;
   Vec       F;
   PetscLogDouble w0, w1;
@@ -278,6 +251,9 @@ PetscErrorCode SimRun(Sim *sim)
   PetscCall(TSGetMaxTime(sim->ts, &t_end));
   PetscCall(TSGetMaxSteps(sim->ts, &max_steps));
   PetscCall(PetscTime(&w0));
+  sim->mon.w_start = sim->mon.w_last = w0;
+  sim->mon.t_start = t;
+  sim->mon.step_start = step;
   // One RHS evaluation at t = 0 gives the maxima for the first CFL step.
   PetscCall(VecDuplicate(sim->U, &F));
   PetscCall(SimComputeRHS(sim, sim->U, F));
@@ -292,9 +268,15 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(TSStep(sim->ts));
     PetscCall(TSGetTime(sim->ts, &t));
     step++;
-    PetscCall(CheckState(sim, step, t, &disp));
-    if (disp > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
-    PetscCall(SimObserve(sim, step, t, (PetscBool)!(t < t_end * (1 - 1e-12) && step < max_steps)));
+    PetscCall(SimCheckStep(sim, step, t, dt, &st));
+    if (st.displacement > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
+    const PetscBool last = (PetscBool)(st.stop || !(t < t_end * (1 - 1e-12) && step < max_steps));
+    PetscCall(SimObserve(sim, step, t, last));
+    if (st.progress_due) PetscCall(SimPrintProgress(sim, step, t, dt, t_end));
+    if (st.stop) {
+      PetscCall(PetscPrintf(sim->comm, "stopping at step %" PetscInt_FMT ", t = %g s on a signal\n", step, (double)t));
+      break;
+    }
   }
   PetscCall(PetscTime(&w1));
   PetscInt ntot;

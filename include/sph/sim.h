@@ -3,6 +3,7 @@
 #include <petscts.h>
 #include "sph/geometry.h"
 #include "sph/halo.h"
+#include "sph/monitor.h"
 #include "sph/neighbours.h"
 #include "sph/output.h"
 #include "sph/probes.h"
@@ -42,6 +43,7 @@ typedef struct {
   PetscInt  nrhs, nrebuild;
   Output    out;
   Probes    probes;
+  Monitor   mon;
 } Sim;
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim);
@@ -53,3 +55,6 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t); // migrate, sor
 PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F);             // the TS RHS
 PetscErrorCode SimSyncSwarm(Sim *sim);                            // U -> swarm fields, pressure
 PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step from the last RHS maxima
+PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, StepStatus *st); // health, displacement, progress
+PetscErrorCode SimPrintProgress(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, PetscReal t_end);
+PetscErrorCode MonitorInstallSignalHandlers(void);
