@@ -59,7 +59,7 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   PetscCall(PetscTime(&now));
-  PetscReal loc[4] = {0, 0, 0, (PetscReal)stop_signal}, glob[4];
+  PetscReal loc[5] = {0, 0, 0, (PetscReal)stop_signal, 0}, glob[5];
   PetscCall(VecGetArrayRead(sim->U, &u));
   for (PetscInt i = 0; i < sim->nown; i++) {
     const PetscReal *ui = &u[STATE_DOF * i];
@@ -69,8 +69,11 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
     if (bad < 0 && (reason = BadState(sim, ui))) bad = i;
   }
   if (bad >= 0) loc[1] = size - rank; // the lowest rank with a bad particle reports it
-  if (rank == 0) loc[2] = now - sim->mon.w_last;
-  PetscCall(MPIU_Allreduce(loc, glob, 4, MPIU_REAL, MPI_MAX, sim->comm));
+  if (rank == 0) {
+    loc[2] = now - sim->mon.w_last;
+    loc[4] = now - sim->ck.w_last;
+  }
+  PetscCall(MPIU_Allreduce(loc, glob, 5, MPIU_REAL, MPI_MAX, sim->comm));
   if (glob[1] > 0) {
     char              msg[512];
     const PetscMPIInt who = size - (PetscMPIInt)glob[1];
@@ -98,6 +101,7 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
   st->displacement = std::sqrt(glob[0]);
   st->progress_due = (PetscBool)(sim->mon.interval > 0 && glob[2] >= sim->mon.interval);
   st->stop         = (PetscBool)(glob[3] != 0);
+  st->checkpoint   = (PetscBool)(sim->ck.walltime > 0 && glob[4] >= sim->ck.walltime);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -26,8 +26,10 @@ static const struct {
   {FIELD_KIND,  1}, // the integer fields are scalars: Output::buf holds one entry per particle
   {FIELD_GROUP, 1},
   {FIELD_GID,   1},
+  {FIELD_X0,    3}, // checkpoints only
 };
 static constexpr size_t nfields = sizeof(fields) / sizeof(fields[0]);
+static constexpr size_t nsnapshot = nfields - 1; // the fields of a snapshot
 static_assert(nfields == sizeof(((Output *)nullptr)->vecs) / sizeof(Vec), "one Vec per field");
 
 // Rank 0 only: creates dir and its parents and checks a file can be made in it.
@@ -94,13 +96,13 @@ static void ToScalar(const void *a, PetscInt n, PetscScalar *s)
   for (PetscInt i = 0; i < n; i++) s[i] = (PetscScalar)((const T *)a)[i];
 }
 
-// Writes every field of the local particles as datasets of the open file.
-static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer)
+// Writes the first nwrite fields of the local particles as datasets of the open file.
+static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer, size_t nwrite)
 {
   const PetscInt n = out->nlocal;
 
   PetscFunctionBeginUser;
-  for (size_t k = 0; k < nfields; k++) {
+  for (size_t k = 0; k < nwrite; k++) {
     PetscInt      bs;
     PetscDataType type;
     void         *data;
@@ -154,7 +156,7 @@ static int WriteXdmf(const Output *out, PetscInt nsnap)
     std::fprintf(fp, "        <Geometry GeometryType=\"XYZ\">\n");
     std::fprintf(fp, "          <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", N, (int)sizeof(PetscScalar), file, FIELD_X);
     std::fprintf(fp, "        </Geometry>\n");
-    for (size_t k = 0; k < nfields; k++) {
+    for (size_t k = 0; k < nsnapshot; k++) {
       const bool vector = fields[k].bs == 3;
       char       dims[48];
 
@@ -193,7 +195,7 @@ PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step)
 
   PetscCall(PetscSNPrintf(name, sizeof(name), "%s/particles_%06" PetscInt_FMT ".h5", out->dir, out->count));
   PetscCall(PetscViewerHDF5Open(comm, name, FILE_MODE_WRITE, &viewer));
-  PetscCall(OutputWriteFields(out, sw, viewer));
+  PetscCall(OutputWriteFields(out, sw, viewer, nsnapshot));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "time", PETSC_REAL, &t));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "step", PETSC_INT, &step));
   PetscCall(PetscViewerDestroy(&viewer));
@@ -217,6 +219,71 @@ PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step)
     while (out->next <= t);
   } else out->next = PETSC_MAX_REAL; // the last snapshot is forced by the caller
   PetscCall(PetscLogEventEnd(SPH_Output, sw, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode OutputWriteState(Output *out, DM sw, PetscViewer viewer)
+{
+  MPI_Comm comm;
+  PetscInt n;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  PetscCall(OutputSetUpVecs(out, comm, n));
+  PetscCall(OutputWriteFields(out, sw, viewer, nfields));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode OutputReadState(DM sw, PetscViewer viewer)
+{
+  MPI_Comm comm;
+  PetscInt n = -1;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  for (size_t k = 0; k < nfields; k++) {
+    Vec                v;
+    const PetscScalar *a;
+    PetscInt           bs, nv;
+    PetscDataType      type;
+    void              *data;
+
+    // VecLoad splits the particles evenly over the ranks; a migration then sends them home.
+    PetscCall(VecCreate(comm, &v));
+    PetscCall(PetscObjectSetName((PetscObject)v, fields[k].name));
+    PetscCall(VecSetBlockSize(v, fields[k].bs));
+    PetscCall(VecLoad(v, viewer));
+    PetscCall(VecGetLocalSize(v, &nv));
+    if (n < 0) {
+      n = nv / fields[k].bs;
+      PetscCall(DMSwarmSetLocalSizes(sw, n, 1024));
+    }
+    PetscCheck(nv == n * fields[k].bs, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "dataset %s holds %" PetscInt_FMT " values on this rank, expected %" PetscInt_FMT, fields[k].name, nv, n * fields[k].bs);
+    PetscCall(VecGetArrayRead(v, &a));
+    PetscCall(DMSwarmGetField(sw, fields[k].name, &bs, &type, &data));
+    for (PetscInt i = 0; i < nv; i++) {
+      if (type == PETSC_REAL) ((PetscReal *)data)[i] = PetscRealPart(a[i]);
+      else if (type == PETSC_INT) ((PetscInt *)data)[i] = (PetscInt)PetscRealPart(a[i]);
+      else ((PetscInt64 *)data)[i] = (PetscInt64)PetscRealPart(a[i]);
+    }
+    PetscCall(DMSwarmRestoreField(sw, fields[k].name, &bs, &type, &data));
+    PetscCall(VecRestoreArrayRead(v, &a));
+    PetscCall(VecDestroy(&v));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode OutputRestore(Output *out, PetscInt count, PetscReal next, const PetscReal times[], const PetscInt npoints[])
+{
+  PetscFunctionBeginUser;
+  out->cap = PetscMax(16, 2 * count);
+  PetscCall(PetscRealloc(sizeof(PetscReal) * out->cap, &out->times));
+  PetscCall(PetscRealloc(sizeof(PetscInt) * out->cap, &out->npoints));
+  PetscCall(PetscArraycpy(out->times, times, count));
+  PetscCall(PetscArraycpy(out->npoints, npoints, count));
+  out->count = count;
+  out->next  = next;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

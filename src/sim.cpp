@@ -92,22 +92,42 @@ static PetscErrorCode SimReadOptions(Sim *sim)
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
+  RestartInfo ri = {};
+
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(sim, sizeof(*sim)));
   sim->comm = comm;
   PetscCall(SimReadOptions(sim));
+  PetscCall(OutputSetFromOptions(comm, &sim->out));
+  PetscCall(CheckpointSetFromOptions(comm, sim->out.dir, &sim->ck));
+  const PetscBool restart = (PetscBool)(sim->ck.restart[0] != 0);
   PetscCall(ParticlesCreate(comm, &sim->sw));
-  PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
+  if (restart) PetscCall(CheckpointLoad(sim, &ri));
+  else PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
   PetscCall(HaloCreate(&sim->halo, sim->ph.kernel.support + sim->skin));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   const PetscInt  layers = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
   PetscCall(CellListCreate(&sim->dom, layers, &sim->cl));
-  PetscCall(SimRebuild(sim, 0, 0.0));
+  PetscCall(SimRebuild(sim, ri.step, ri.time));
   PetscCall(SimSetUpTS(sim));
-  PetscCall(OutputSetFromOptions(comm, &sim->out));
   PetscCall(ProbesSetFromOptions(comm, &sim->geo, sim->out.dir, &sim->probes));
   PetscCall(MonitorSetFromOptions(comm, &sim->mon));
+  if (restart) { // everything the run would have carried on with
+    PetscCall(TSSetTime(sim->ts, ri.time));
+    PetscCall(TSSetStepNumber(sim->ts, ri.step));
+    PetscCall(TSSetTimeStep(sim->ts, ri.dt));
+    sim->amax         = ri.amax;
+    sim->cmax         = ri.cmax;
+    sim->mumax        = ri.mumax;
+    sim->mon.dt_first = ri.dt_first;
+    sim->dom.removed  = ri.removed;
+    sim->probes.next  = ri.probe_next;
+    sim->ck.count     = ri.count + 1;
+    while (sim->ck.next <= ri.time * (1 + 1e-12)) sim->ck.next += sim->ck.interval;
+    PetscCall(OutputRestore(&sim->out, ri.out_count, ri.out_next, ri.snap_times, ri.snap_npoints));
+    PetscCall(PetscFree2(ri.snap_times, ri.snap_npoints));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -241,24 +261,33 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
 
 PetscErrorCode SimRun(Sim *sim)
 {
-  PetscReal  t_end, t = 0, dt = 0;
-  StepStatus st;
-  PetscInt  max_steps, step = 0;
-  Vec       F;
+  PetscReal      t_end, t, dt = 0;
+  PetscInt       max_steps, step, step0;
+  StepStatus     st;
   PetscLogDouble w0, w1;
 
   PetscFunctionBeginUser;
   PetscCall(TSGetMaxTime(sim->ts, &t_end));
   PetscCall(TSGetMaxSteps(sim->ts, &max_steps));
+  PetscCall(TSGetTime(sim->ts, &t));
+  PetscCall(TSGetStepNumber(sim->ts, &step));
+  step0 = step;
   PetscCall(PetscTime(&w0));
   sim->mon.w_start = sim->mon.w_last = w0;
-  sim->mon.t_start = t;
-  sim->mon.step_start = step;
-  // One RHS evaluation at t = 0 gives the maxima for the first CFL step.
-  PetscCall(VecDuplicate(sim->U, &F));
-  PetscCall(SimComputeRHS(sim, sim->U, F));
-  PetscCall(VecDestroy(&F));
-  PetscCall(SimObserve(sim, 0, 0.0, PETSC_FALSE));
+  sim->mon.t_start                   = t;
+  sim->mon.step_start                = step;
+  const PetscBool restart = (PetscBool)(sim->ck.restart[0] != 0);
+  if (!restart) {
+    Vec F;
+    // One RHS evaluation at t = 0 gives the maxima for the first CFL step (a restart has them).
+    PetscCall(VecDuplicate(sim->U, &F));
+    PetscCall(SimComputeRHS(sim, sim->U, F));
+    PetscCall(VecDestroy(&F));
+  }
+  // A checkpoint holds the state before the step's outputs: a restart does them again, as the
+  // run it continues did, so snapshots and probes go on without gaps or duplicates.
+  PetscCall(ProbesOpen(&sim->probes, sim->comm, restart ? step : -1));
+  PetscCall(SimObserve(sim, step, t, PETSC_FALSE));
   while (t < t_end * (1 - 1e-12) && step < max_steps) {
     if (sim->dt_fixed > 0) dt = sim->dt_fixed;
     else PetscCall(SimStableTimeStep(sim, &dt));
@@ -271,17 +300,18 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(SimCheckStep(sim, step, t, dt, &st));
     if (st.displacement > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
     const PetscBool last = (PetscBool)(st.stop || !(t < t_end * (1 - 1e-12) && step < max_steps));
+    if (st.stop || st.checkpoint || (last && sim->ck.final) || t >= sim->ck.next * (1 - 1e-12)) PetscCall(CheckpointWrite(sim, step, t, dt));
     PetscCall(SimObserve(sim, step, t, last));
     if (st.progress_due) PetscCall(SimPrintProgress(sim, step, t, dt, t_end));
     if (st.stop) {
-      PetscCall(PetscPrintf(sim->comm, "stopping at step %" PetscInt_FMT ", t = %g s on a signal\n", step, (double)t));
+      PetscCall(PetscPrintf(sim->comm, "stopped at step %" PetscInt_FMT ", t = %g s on a signal; continue with -sph_restart latest\n", step, (double)t));
       break;
     }
   }
   PetscCall(PetscTime(&w1));
   PetscInt ntot;
   PetscCall(DMSwarmGetSize(sim->sw, &ntot));
-  PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " particles removed\n", step, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * step / (w1 - w0), sim->dom.removed));
+  PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

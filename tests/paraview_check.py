@@ -25,8 +25,10 @@ Each check prints "ok" or "FAIL"; the exit status is 1 if any failed.
 ParaView's Debian build renders through X only (no EGL, no OSMesa). With no
 DISPLAY the script starts its own Xvfb (Debian package xvfb) on a free display
 and stops it at the end, so `pvbatch tests/paraview_check.py ...` works
-headless as it is; set PARAVIEW_CHECK_NO_XVFB=1 to skip that. numpy is used when pvbatch's Python has
-it, and pure Python otherwise.
+headless as it is; set PARAVIEW_CHECK_NO_XVFB=1 to skip that. numpy is used
+when pvbatch's Python has it, and pure Python otherwise. Exit status 2 on a
+usage error. The script leaves with os._exit: a plain sys.exit() from pvbatch
+with a render view alive ends in an X error and a wrong status.
 """
 
 import argparse
@@ -170,8 +172,11 @@ def check_ids(v, n):
     check(uniq == n, f"ids unique: {uniq} distinct ids for {n} particles")
 
 
-def background_fraction(png):
-    """Fraction of the image's pixels that are not the background colour."""
+def scene_pixels(png):
+    """Share of the scene's pixels that are not the background, and their colours.
+
+    The scene is the image left of the colour bar (x < 0.85 w) less the corner of the
+    orientation axes (x < 0.15 w, y < 0.25 h), so the bar and the axes alone do not count."""
     from vtkmodules.vtkIOImage import vtkPNGReader
     r = vtkPNGReader()
     r.SetFileName(png)
@@ -181,26 +186,36 @@ def background_fraction(png):
     arr = img.GetPointData().GetScalars()
     nc = arr.GetNumberOfComponents()
     bg = tuple(round(255 * c) for c in BACKGROUND)
+    xs, xa, ya = int(0.85 * w), int(0.15 * w), int(0.25 * h)  # VTK images: row 0 at the bottom
     if np is not None:
         from vtkmodules.util.numpy_support import vtk_to_numpy
-        a = vtk_to_numpy(arr).reshape(-1, nc)[:, :3].astype(int)
-        other = np.any(np.abs(a - np.array(bg)) > 8, axis=1)
-        colours = len(np.unique(a[other], axis=0)) if other.any() else 0
+        a = vtk_to_numpy(arr).reshape(h, w, nc)[:, :, :3].astype(int)
+        inside = np.zeros((h, w), bool)
+        inside[:, :xs] = True
+        inside[:ya, :xa] = False
+        px = a[inside]
+        other = np.any(np.abs(px - np.array(bg)) > 8, axis=1)
+        colours = len(np.unique(px[other], axis=0)) if other.any() else 0
         return float(other.mean()), colours, (w, h)
-    step = 7  # sample every 7th pixel: quick enough in pure Python
     n = other = 0
     seen = set()
-    for i in range(0, w * h, step):
-        px = tuple(int(arr.GetComponent(i, c)) for c in range(3))
-        n += 1
-        if max(abs(px[c] - bg[c]) for c in range(3)) > 8:
-            other += 1
-            seen.add(px)
+    for y in range(0, h, 3):  # every 3rd row and column: quick enough in pure Python
+        for x in range(0, xs, 3):
+            if x < xa and y < ya:
+                continue
+            i = y * w + x
+            p = tuple(int(arr.GetComponent(i, c)) for c in range(3))
+            n += 1
+            if max(abs(p[c] - bg[c]) for c in range(3)) > 8:
+                other += 1
+                seen.add(p)
     return other / max(n, 1), len(seen), (w, h)
 
 
 def main(argv):
     args = parse_args(argv)
+    if not check(os.path.isfile(args.xdmf), f"{args.xdmf} exists"):
+        return 1
     global XVFB
     XVFB = start_xvfb(*IMAGE_SIZE)
 
@@ -212,14 +227,14 @@ def main(argv):
           f"numpy {'available' if np is not None else 'not available'}, "
           f"startup {time.time() - T0:.1f} s", flush=True)
 
-    if not check(os.path.isfile(args.xdmf), f"{args.xdmf} exists"):
-        return 1
     reader = XDMFReader(FileNames=[os.path.abspath(args.xdmf)])
     reader.UpdatePipelineInformation()
 
     # Time steps.
     ts = reader.TimestepValues
-    ts = [] if ts is None else ([float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts])
+    if ts is None:
+        ts = []
+    ts = [float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts]
     check(len(ts) == args.steps, f"{len(ts)} time steps (expected {args.steps})")
     check(all(b > a for a, b in zip(ts, ts[1:])), "times strictly increasing")
     check(bool(ts) and abs(ts[0]) < 1e-12, f"first time is 0 (got {ts[0] if ts else 'none'})")
@@ -272,7 +287,8 @@ def main(argv):
     if rho is not None:
         lo, hi = vmin_vmax(rho)
         dlo, dhi = args.density_range
-        check(dlo <= lo and hi <= dhi, f"density in [{lo:.6g}, {hi:.6g}], within [{dlo:g}, {dhi:g}]")
+        check(dlo <= lo and hi <= dhi,
+              f"density in [{lo:.6g}, {hi:.6g}], within [{dlo:g}, {dhi:g}]")
     p = arr("pressure")
     if p is not None:
         lo, hi = vmin_vmax(p)
@@ -322,28 +338,38 @@ def main(argv):
         disp.RescaleTransferFunctionToDataRange(False, True)
         disp.SetScalarBarVisibility(view, True)
         bar = GetScalarBar(GetColorTransferFunction("velocity"), view)
-        bar.Title = "|velocity| [m/s]"
-        bar.ComponentTitle = ""
+        bar.Title = "velocity magnitude"
+        bar.ComponentTitle = "[m/s]"
         bar.TitleColor = bar.LabelColor = [0, 0, 0]
         bar.TitleFontSize = bar.LabelFontSize = 16
-        # Side view: looking along +y, x to the right, z up.
+        bar.RangeLabelFormat = "%.4g"
+        bar.WindowLocation = "Any Location"
+        bar.Orientation = "Vertical"
+        bar.Position = [0.88, 0.15]
+        bar.ScalarBarLength = 0.7
+        Render(view)  # paraview.simple resets the camera on a view's first render
+        # Side view: looking along +y, x to the right, z up; the scene left of the colour bar.
         b = di.GetBounds()
         c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+        w, h = IMAGE_SIZE
+        scale = 1.1 * max((b[5] - b[4]) / 2, (b[1] - b[0]) / 2 / (0.8 * w / h), 1e-9)
+        c[0] += 0.1 * 2 * scale * w / h
         view.CameraFocalPoint = c
         view.CameraPosition = [c[0], c[1] - 10 * max(b[1] - b[0], b[5] - b[4], 1e-9), c[2]]
         view.CameraViewUp = [0, 0, 1]
         view.CameraParallelProjection = 1
-        view.ResetCamera(False)
+        view.CameraParallelScale = scale
         Render(view)
         SaveScreenshot(png, view, ImageResolution=list(IMAGE_SIZE))
     except Exception as e:  # a Python error; a crash of the GL layer ends the process
         check(False, f"render: {type(e).__name__}: {e}")
     size = os.path.getsize(png) if os.path.exists(png) else 0
     if check(size > 10000, f"{png}: {size} bytes (render took {time.time() - t_render:.1f} s)"):
-        frac, colours, dims = background_fraction(png)
+        frac, colours, dims = scene_pixels(png)
         check(tuple(dims[:2]) == IMAGE_SIZE, f"image is {dims[0]}x{dims[1]}")
         check(frac > 0.005 and colours > 20,
-              f"image shows particles: {100 * frac:.1f}% non-background pixels, {colours} colours")
+              f"image shows particles: {100 * frac:.1f}% of the scene's pixels not background, "
+              f"{colours} colours")
 
     print(f"{'FAIL' if failures else 'ok'}: {len(failures)} failed check(s), "
           f"{time.time() - T0:.1f} s in all", flush=True)

@@ -16,10 +16,10 @@ small grey points, and the snapshot's time on each frame. More:
 
 Views (parallel projection): xz looks along +y with x to the right and z up
 (the side of a dam break in the x-z plane); xy looks down -z, x right, y up;
-yz looks along -x, y right, z up; iso looks down from the -y side and the x
-end, x to the right. The walls on the
-camera's side of the tank's middle are cut away so they do not hide the fluid
-(--all-walls keeps them); --fluid-only leaves the walls out.
+yz looks along -x, y right, z up; iso looks down from the low-x, low-y
+corner, x to the right. The walls on the camera's side of the tank's middle
+are cut away so they do not hide the fluid (--all-walls keeps them);
+--fluid-only leaves the walls out.
 
 --animation NAME.gif|NAME.avi assembles the frames as well: a GIF with Pillow
 (from pvbatch's Python), else ffmpeg, else ImageMagick's convert; an AVI with
@@ -50,7 +50,7 @@ VIEWS = {
     "xz": ((0, 1, 0), (0, 0, 1)),
     "xy": ((0, 0, -1), (0, 1, 0)),
     "yz": ((-1, 0, 0), (0, 0, 1)),
-    "iso": ((-0.55, 1.0, -0.6), (0, 0, 1)),
+    "iso": ((0.55, 1.0, -0.6), (0, 0, 1)),
 }
 BACKGROUND = [1.0, 1.0, 1.0]
 TEXT = [0.0, 0.0, 0.0]
@@ -73,7 +73,8 @@ def parse_args(argv):
     p.add_argument("--size", default="1600x800", metavar="WxH",
                    help="image size in pixels (default 1600x800)")
     p.add_argument("--view", choices=sorted(VIEWS), default="xz",
-                   help="xz (default; from -y, x right, z up), xy (from +z), yz (from +x), iso")
+                   help="xz (default; from -y, x right, z up), xy (from +z), yz (from +x), "
+                        "iso (from -x,-y,+z)")
     p.add_argument("--fluid-only", action="store_true",
                    help="draw the fluid (kind 0) only, no wall particles")
     p.add_argument("--all-walls", action="store_true",
@@ -194,8 +195,9 @@ def make_animation(frames, out, fps):
             pass
         if ffmpeg:
             subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", f"{fps:g}",
-                            "-i", pattern, "-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse",
-                            out], check=True)
+                            "-i", pattern, "-frames:v", str(len(frames)),
+                            "-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse", out],
+                           check=True)
             return f"wrote {out} with ffmpeg"
         convert = shutil.which("convert") or shutil.which("magick")
         if convert:
@@ -234,7 +236,8 @@ def make_animation(frames, out, fps):
         return f"wrote {out} with VTK's FFMPEG writer ({len(frames)} frames)"
     if ffmpeg:
         subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", f"{fps:g}",
-                        "-i", pattern, "-c:v", "mjpeg", "-q:v", "3", out], check=True)
+                        "-i", pattern, "-frames:v", str(len(frames)), "-c:v", "mjpeg", "-q:v", "3",
+                        out], check=True)
         return f"wrote {out} with ffmpeg"
     return (f"no AVI written: this ParaView has no FFMPEG writer and ffmpeg is missing; "
             f"the PNG frames are in {folder}")
@@ -269,19 +272,23 @@ def main(argv):
     reader = XDMFReader(FileNames=[os.path.abspath(args.xdmf)])
     reader.UpdatePipelineInformation()
     ts = reader.TimestepValues
-    ts = [] if ts is None else ([float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts])
+    if ts is None:
+        ts = []
+    ts = [float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts]
     if not ts:  # a file without time values: one frame
         ts = [0.0]
     if args.times is None:
         frames_t = list(ts)
     else:
         frames_t = []
+        gaps = [b - a for a, b in zip(ts, ts[1:])]
+        tol = 0.01 * min(gaps) if gaps else 0.0
         for t in args.times:
             near = min(ts, key=lambda s: abs(s - t))
             if near in frames_t:
                 print(f"t = {t:g} s: nearest snapshot t = {near:g} s is already a frame; skipped")
                 continue
-            if abs(near - t) > 1e-9:
+            if abs(near - t) > tol:
                 print(f"t = {t:g} s: using the nearest snapshot, t = {near:g} s")
             frames_t.append(near)
     field, vector = args.field, FIELDS[args.field][1]
@@ -313,10 +320,9 @@ def main(argv):
         lo, hi = math.inf, -math.inf
         for t in frames_t:
             fluid.UpdatePipeline(t)
-            a = fluid.PointData[field]
-            if a is None:
-                continue
-            r = a.GetRange(-1 if vector else 0)
+            if field not in fluid.PointData.keys():
+                continue  # no fluid at this time
+            r = fluid.PointData[field].GetRange(-1 if vector else 0)
             lo, hi = min(lo, r[0]), max(hi, r[1])
         if not (math.isfinite(lo) and math.isfinite(hi)):
             sys.exit(f"render_frames: no fluid particles with '{field}' in {args.xdmf}")
@@ -340,7 +346,8 @@ def main(argv):
     right = _cross(direction, up)
     # The scene goes in the part of the image left of the colour bar, between the time
     # label at the top and the orientation axes at the bottom.
-    x0, x1, y0, y1 = 0.0, 0.84, 0.13, 0.92
+    bar_x = 1 - 190 / w  # the colour bar with its labels needs about 190 pixels
+    x0, x1, y0, y1 = 0.0, bar_x - 0.03, 0.13, 0.92
     corners = [[bounds[2 * i + ((k >> i) & 1)] - centre[i] for i in range(3)] for k in range(8)]
     half_w = max(max(abs(_dot(c, right)) for c in corners), 1e-9)
     half_h = max(max(abs(_dot(c, up)) for c in corners), 1e-9)
@@ -370,8 +377,11 @@ def main(argv):
         psize = args.point_size
     else:
         fluid.UpdatePipeline(frames_t[0])
-        m, rho = fluid.PointData["mass"], fluid.PointData["density"]
-        dp = (m.GetRange()[1] / max(rho.GetRange()[0], 1e-30)) ** (1 / 3) if m and rho else 0
+        pd = fluid.PointData
+        dp = 0.0
+        if "mass" in pd.keys() and "density" in pd.keys():  # spacing from the volume m/rho
+            dp = (max(pd["mass"].GetRange()[1], 0.0)
+                  / max(pd["density"].GetRange()[0], 1e-30)) ** (1 / 3)
         psize = min(max(0.9 * dp * px_per_m, 2.0), 30.0)
     fd.PointSize = psize
     fd.RenderPointsAsSpheres = 1
@@ -390,7 +400,7 @@ def main(argv):
     bar.RangeLabelFormat = "%.4g"
     bar.WindowLocation = "Any Location"
     bar.Orientation = "Vertical"
-    bar.Position = [x1 + 0.04, 0.15]
+    bar.Position = [bar_x, 0.15]
     bar.ScalarBarLength = 0.7
     bar.ScalarBarThickness = 20
 

@@ -21,6 +21,7 @@ typedef struct {
   PetscReal displacement; // largest displacement since the last rebuild [m]
   PetscBool progress_due; // a progress line should be printed now
   PetscBool stop;         // a stop was requested (e.g. SIGTERM): checkpoint and leave
+  PetscBool checkpoint;   // the wall-clock checkpoint interval has passed (by rank 0's clock)
 } StepStatus;
 
 PetscErrorCode MonitorSetFromOptions(MPI_Comm comm, Monitor *mon);

@@ -12,7 +12,7 @@ typedef struct {
   PetscReal *times;                   // time of each snapshot
   PetscInt  *npoints;                 // global particle count of each snapshot
   // Write buffers, kept between snapshots and rebuilt only when the local count changes.
-  Vec          vecs[8]; // one per swarm field, without storage: the field's array is placed in
+  Vec          vecs[9]; // one per swarm field, without storage: the field's array is placed in
   PetscScalar *buf;     // an integer field converted to scalars
   PetscInt     nlocal;  // local particle count vecs and buf were made for (-1: none yet)
 } Output;
@@ -22,4 +22,9 @@ PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out);
 // Writes snapshot number out->count at time t: <dir>/particles_NNNNNN.h5, then rewrites
 // <dir>/particles.xdmf, and prints one line. The swarm's fields must be current.
 PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step);
+// Every field (also the initial positions) into / from an open HDF5 viewer, for checkpoints.
+PetscErrorCode OutputWriteState(Output *out, DM sw, PetscViewer viewer);
+PetscErrorCode OutputReadState(DM sw, PetscViewer viewer);
+// After a restart: the snapshots already written, and the next output time.
+PetscErrorCode OutputRestore(Output *out, PetscInt count, PetscReal next, const PetscReal times[], const PetscInt npoints[]);
 PetscErrorCode OutputDestroy(Output *out);

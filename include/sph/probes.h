@@ -12,10 +12,14 @@ typedef struct {
   PetscReal interval;   // -sph_probe_interval [s]
   PetscReal next;
   PetscReal last_front; // last value written [m]
-  FILE     *fp;         // rank 0 only
+  char      file[PETSC_MAX_PATH_LEN]; // <output dir>/front.csv
+  FILE     *fp;         // rank 0 only, open from ProbesOpen on
 } Probes;
 
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const char *dir, Probes *pr);
+// Opens the CSV when the run starts (not before: bad input must not touch an earlier run's
+// files); restart_step >= 0 keeps the rows before that step.
+PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step);
 // Samples the probes if their time has come. u: owned state (STATE_DOF per particle), kind.
 PetscErrorCode ProbesSample(Probes *pr, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], PetscInt step, PetscReal t, PetscBool force);
 PetscErrorCode ProbesDestroy(Probes *pr);

@@ -2,6 +2,7 @@
 // One simulation: the objects of every module and the time loop that drives them.
 #include <petscts.h>
 #include "sph/geometry.h"
+#include "sph/checkpoint.h"
 #include "sph/halo.h"
 #include "sph/monitor.h"
 #include "sph/neighbours.h"
@@ -44,6 +45,7 @@ typedef struct {
   Output    out;
   Probes    probes;
   Monitor   mon;
+  Checkpoint ck;
 } Sim;
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim);
@@ -58,3 +60,6 @@ PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step fr
 PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, StepStatus *st); // health, displacement, progress
 PetscErrorCode SimPrintProgress(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, PetscReal t_end);
 PetscErrorCode MonitorInstallSignalHandlers(void);
+PetscErrorCode CheckpointSetFromOptions(MPI_Comm comm, const char dir[], Checkpoint *ck);
+PetscErrorCode CheckpointWrite(Sim *sim, PetscInt step, PetscReal t, PetscReal dt);
+PetscErrorCode CheckpointLoad(Sim *sim, RestartInfo *ri); // the particles into the swarm, the rest into ri

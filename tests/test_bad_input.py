@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""Bad input must stop sph before any work, with a non-zero exit and a message that names the
+offending option, value or file, and must leave the files of an earlier run untouched.
+
+  test_bad_input.py -- <mpiexec> -n 2 <sph> [options every case gets]
+
+Every row of the table below is one run: its options are added to a small valid case, its
+regular expression must occur in the output.
+"""
+import hashlib
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+# (what, extra options, regular expression the message must match)
+TABLE = [
+    ("misspelt option", ["-sph_dpp", "0.01"], r"unknown option -sph_dpp 0.01"),
+    ("unknown option", ["-sph_viscosity", "1"], r"unknown option -sph_viscosity"),
+    ("negative dp", ["-sph_dp", "-0.01"], r"-sph_dp -0.01 must be positive"),
+    ("h/dp below 1", ["-sph_hfac", "0.8"], r"-sph_hfac 0.8 must be at least 1"),
+    ("gamma zero", ["-sph_gamma", "0"], r"-sph_gamma 0\.? must be positive"),
+    ("negative rho0", ["-sph_rho0", "-1000"], r"-sph_rho0 -1000\.? must be positive"),
+    ("CFL above 1", ["-sph_cfl", "1.5"], r"-sph_cfl 1.5 must be in \(0, 1\]"),
+    ("negative dt", ["-sph_dt", "-1e-4"], r"-sph_dt -0.0001 must not be negative"),
+    ("negative alpha", ["-sph_alpha", "-0.1"], r"-sph_alpha -0.1 and -sph_beta 0\.? must not be negative"),
+    ("XSPH above 1", ["-sph_xsph", "2"], r"-sph_xsph 2\.? must be in \[0, 1\]"),
+    ("negative c0", ["-sph_c0", "-5"], r"speed of sound c0 = -5\.? must be positive"),
+    ("theta out of range", ["-sph_rk_theta", "0.2"], r"-sph_rk_theta 0.2 must be in \[0.5, 1\]"),
+    ("zero skin", ["-sph_skin", "0"], r"-sph_skin 0\.? must be positive"),
+    ("domain with 3 values", ["-sph_domain", "0,0,0"], r"-sph_domain takes 6 values, got 3"),
+    ("particles outside the domain", ["-sph_domain", "0,0,0,0.1,0.1,0.1"], r"outside -sph_domain"),
+    ("unknown outside policy", ["-sph_outside", "sometimes"], r"sometimes.*-sph_outside|-sph_outside.*sometimes"),
+    ("unknown TS type", ["-ts_type", "nonsense"], r"nonsense"),
+    ("missing options file", ["-options_file", "/nonexistent/case.opts"], r"/nonexistent/case.opts"),
+    ("output folder not writable", ["-sph_output_dir", "/proc/sph_cannot_write_here"], r"cannot write output folder /proc/sph_cannot_write_here"),
+    ("restart file missing", ["-sph_restart", "/nonexistent/checkpoint.h5"], r"-sph_restart /nonexistent/checkpoint.h5: cannot read the file"),
+    ("negative checkpoint interval", ["-sph_checkpoint_interval", "-1"], r"-sph_checkpoint_interval -1\.? must not be negative"),
+    ("checkpoint keep zero", ["-sph_checkpoint_keep", "0"], r"-sph_checkpoint_keep 0 must be at least 1"),
+    ("zero speed limit", ["-sph_max_speed", "0"], r"-sph_max_speed 0\.? must be positive"),
+    ("negative monitor interval", ["-sph_monitor", "-1"], r"-sph_monitor -1\.? must not be negative"),
+]
+
+
+def digest(folder):
+    out = {}
+    for root, _, files in os.walk(folder):
+        for f in files:
+            p = os.path.join(root, f)
+            out[os.path.relpath(p, folder)] = hashlib.sha256(open(p, "rb").read()).hexdigest()
+    return out
+
+
+args = sys.argv[1:]
+if args[:1] == ["--"]:
+    args = args[1:]
+# A valid run's output, which no bad run may touch.
+work = os.path.abspath("bad_input_output")
+shutil.rmtree(work, ignore_errors=True)
+p = subprocess.run(args + ["-sph_output_dir", work], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+if p.returncode != 0:
+    print(p.stdout)
+    sys.exit("the valid reference run failed")
+before = digest(work)
+failures = 0
+for what, extra, regex in TABLE:
+    run = args + extra if "-sph_output_dir" in extra else args + ["-sph_output_dir", work] + extra
+    p = subprocess.run(run, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    found = re.search(regex, p.stdout) is not None
+    ok = p.returncode != 0 and found
+    print(f"{what:32s} {' '.join(extra):48s} exit {p.returncode:3d}  message {'found' if found else 'MISSING'}  {'ok' if ok else 'FAIL'}")
+    if not ok:
+        failures += 1
+        print("\n".join(l for l in p.stdout.splitlines() if "ERROR" in l or "unknown" in l)[:2000])
+after = digest(work)
+same = before == after
+print(f"files of the earlier run ({len(before)}) unchanged: {'ok' if same else 'FAIL'}")
+if not same:
+    failures += 1
+    for k in sorted(set(before) | set(after)):
+        if before.get(k) != after.get(k):
+            print("  changed:", k)
+print(f"{len(TABLE) - failures} passed, {failures} failed")
+sys.exit(1 if failures else 0)

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Checkpoint/restart tests: a run split by a restart (or killed, or stopped by SIGTERM) must
+end in exactly the state of the same run done in one go.
+
+  test_restart.py equal   --np 2 --np-restart 3 -- <mpiexec> <sph> <case options...>
+  test_restart.py kill    --np 2 -- ...   (SIGKILL while writing a checkpoint, restart from latest)
+  test_restart.py sigterm --np 2 -- ...   (SIGTERM: checkpoint and exit 0 within seconds)
+
+The case options must make a run of -ts_max_steps N deterministic; the script adds
+-ts_max_steps, -sph_output_dir and the checkpoint options.
+"""
+import argparse
+import glob
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("mode", choices=["equal", "kill", "sigterm"])
+ap.add_argument("--np", type=int, default=2)
+ap.add_argument("--np-restart", type=int, default=None)
+ap.add_argument("--steps", type=int, default=200)
+ap.add_argument("--dir", default="restart_test")
+argv = sys.argv[1:]
+if "--" not in argv:
+    ap.error("give the command after --")
+a = ap.parse_args(argv[: argv.index("--")])
+cmd = argv[argv.index("--") + 1 :]
+mpiexec, sph, case = cmd[0], cmd[1], cmd[2:]
+failed = []
+
+
+def check(ok, what):
+    print(f"{what}  {'ok' if ok else 'FAIL'}", flush=True)
+    if not ok:
+        failed.append(what)
+
+
+def run(np_, outdir, *extra, expect=0):
+    args = [mpiexec, "-n", str(np_), sph, *case, "-sph_output_dir", outdir, *extra]
+    print("+", " ".join(args), flush=True)
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    tail = "\n".join(p.stdout.splitlines()[-8:])
+    print(tail, flush=True)
+    if expect is not None and (p.returncode == 0) != (expect == 0):
+        check(False, f"exit status {p.returncode} of {' '.join(extra)}")
+    return p
+
+
+def last_snapshot(d):
+    files = sorted(glob.glob(os.path.join(d, "particles_*.h5")))
+    return files
+
+
+def state(path):
+    with h5py.File(path, "r") as f:
+        ids = f["id"][:].astype(np.int64)
+        o = np.argsort(ids)
+        return ids[o], {k: f[k][:][o] for k in ("position", "velocity", "density")}, float(f.attrs["time"][0] if np.ndim(f.attrs["time"]) else f.attrs["time"])
+
+
+def compare(ref_dir, test_dir, label):
+    ref, test = last_snapshot(ref_dir), last_snapshot(test_dir)
+    check(len(ref) == len(test), f"{label}: snapshots {len(test)} = {len(ref)} of the straight run (no gaps, no duplicates)")
+    if not ref or not test:
+        return
+    ia, sa, ta = state(ref[-1])
+    ib, sb, tb = state(test[-1])
+    check(np.array_equal(ia, ib), f"{label}: same particles ({len(ib)})")
+    if np.array_equal(ia, ib):
+        worst = max(float(np.max(np.abs(sa[k] - sb[k]))) for k in sa)
+        check(worst == 0.0 and ta == tb, f"{label}: final state at t = {tb:.9g} s equal to the straight run's at t = {ta:.9g} s (max |difference| {worst:.3e}: bitwise)")
+    times = lambda d: re.findall(r'Time Value="([^"]+)"', open(os.path.join(d, "particles.xdmf")).read())
+    check(times(ref_dir) == times(test_dir), f"{label}: the XDMF lists the same {len(times(ref_dir))} snapshot times")
+    fa, fb = open(os.path.join(ref_dir, "front.csv")).read(), open(os.path.join(test_dir, "front.csv")).read()
+    check(fa == fb, f"{label}: front.csv identical ({len(fb.splitlines())} lines)")
+
+
+base = os.path.abspath(a.dir)
+shutil.rmtree(base, ignore_errors=True)
+straight, split = os.path.join(base, "straight"), os.path.join(base, "split")
+n, half = a.steps, a.steps // 2
+run(a.np, straight, "-ts_max_steps", str(n))
+
+if a.mode == "equal":
+    run(a.np, split, "-ts_max_steps", str(half))
+    check(os.path.exists(os.path.join(split, "checkpoint_000000.h5")), "a checkpoint at the end of the first half")
+    run(a.np_restart or a.np, split, "-ts_max_steps", str(n), "-sph_restart", "latest")
+    compare(straight, split, f"restart {a.np} -> {a.np_restart or a.np} ranks")
+elif a.mode == "kill":
+    # Checkpoints every few steps; the run dies (SIGKILL) in the middle of writing number 3.
+    every = ["-sph_checkpoint_interval", "0.002", "-sph_checkpoint_keep", "2"]
+    p = run(a.np, split, "-ts_max_steps", str(n), *every, "-sph_checkpoint_crash", "3", expect=1)
+    tmp = glob.glob(os.path.join(split, "checkpoint_000003.h5.tmp"))
+    check(bool(tmp) and not os.path.exists(os.path.join(split, "checkpoint_000003.h5")), "killed while writing checkpoint 3: only its temporary file exists")
+    run(a.np, split, "-ts_max_steps", str(n), *every, "-sph_restart", "latest")
+    compare(straight, split, "after SIGKILL")
+else:
+    args = [mpiexec, "-n", str(a.np), sph, *case, "-sph_output_dir", split, "-ts_max_steps", "1000000", "-ts_max_time", "10"]
+    print("+", " ".join(args), flush=True)
+    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(4)
+    # What a batch system does: SIGTERM to every process of the job.
+    # (the sph processes, not mpiexec, whose command line is alike)
+    subprocess.run(["pkill", "-TERM", "-f", f"^[^ ]*/sph .*-sph_output_dir {split}( |$)"])
+    t0 = time.time()
+    try:
+        out, _ = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        out, _ = p.communicate()
+    took = time.time() - t0
+    print("\n".join(out.splitlines()[-6:]))
+    check(p.returncode == 0, f"exit status {p.returncode} after SIGTERM")
+    check(took < 10, f"stopped {took:.1f} s after SIGTERM")
+    check("stopped at step" in out and bool(glob.glob(os.path.join(split, "checkpoint_*.h5"))), "a checkpoint was written and the stop reported")
+
+print(f"{'FAILED: ' + '; '.join(failed) if failed else 'all checks passed'}")
+sys.exit(1 if failed else 0)
