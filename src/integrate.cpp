@@ -14,7 +14,30 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F)
+// The law's position, velocity and acceleration of owned moving-wall particle i at time t.
+static inline void MovingWall(const Sim *sim, PetscInt i, PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3])
+{
+  MotionEvaluate(&sim->geo.obj[sim->own_group[i]].motion, &sim->own_x0[3 * i], t, x, v, a);
+}
+
+PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)
+{
+  PetscReal *u;
+
+  PetscFunctionBeginUser;
+  if (!sim->geo.nmoving) PetscFunctionReturn(PETSC_SUCCESS);
+  // Positions from the law, not from integrating its velocity: no drift over long runs.
+  PetscCall(VecGetArray(sim->U, &u));
+  for (PetscInt i = 0; i < sim->nown; i++)
+    if (sim->own_kind[i] == KIND_MOVING) {
+      PetscReal a[3];
+      MovingWall(sim, i, t, &u[STATE_DOF * i], &u[STATE_DOF * i + 3], a);
+    }
+  PetscCall(VecRestoreArray(sim->U, &u));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
 {
   const PetscReal *u;
   PetscReal       *f;
@@ -89,8 +112,11 @@ PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F)
           fi[3 + d] = sum.acc[d] + ph->g[d];
         }
         amax = PetscMax(amax, std::sqrt(fi[3] * fi[3] + fi[4] * fi[4] + fi[5] * fi[5]));
+      } else if (kindi == KIND_MOVING) { // between steps the stages follow the law's rates
+        PetscReal x[3];
+        MovingWall(sim, i, t, x, &fi[0], &fi[3]);
       } else {
-        for (PetscInt d = 0; d < 6; d++) fi[d] = 0; // boundary particles keep position and velocity
+        for (PetscInt d = 0; d < 6; d++) fi[d] = 0; // fixed boundary particles keep position and velocity
       }
       cmax  = PetscMax(cmax, w->c[s]);
       mumax = PetscMax(mumax, sum.mu_max);

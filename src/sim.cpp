@@ -7,7 +7,7 @@
 static PetscErrorCode RHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx)
 {
   PetscFunctionBeginUser;
-  PetscCall(SimComputeRHS((Sim *)ctx, U, F));
+  PetscCall(SimComputeRHS((Sim *)ctx, t, U, F));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -84,8 +84,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
     }
     dom[5] += b[5] - b[2]; // room for splashes above an open tank
   }
-  for (PetscInt d = 0; d < 3; d++)
-    PetscCheck(sim->geo.bbox[d] >= dom[d] && sim->geo.bbox[d + 3] <= dom[d + 3], sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "the particles span [%g, %g] along %c, outside -sph_domain [%g, %g]", (double)sim->geo.bbox[d], (double)sim->geo.bbox[d + 3], (char)('x' + d), (double)dom[d], (double)dom[d + 3]);
+  PetscCall(GeometryCheckDomain(sim->comm, &sim->geo, dom, dom + 3));
   PetscCall(DomainCreate(sim->comm, dom, dom + 3, sim->ph.kernel.support, &sim->dom));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -187,10 +186,10 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t));
   PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
   if (n > sim->own_cap) { // grows rarely: when this rank holds more particles than ever before
-    PetscCall(PetscFree4(sim->own_gid, sim->own_kind, sim->own_m, sim->xref));
+    PetscCall(PetscFree6(sim->own_gid, sim->own_kind, sim->own_group, sim->own_m, sim->xref, sim->own_x0));
     PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
     sim->own_cap = (PetscInt)(1.2 * n) + 16;
-    PetscCall(PetscMalloc4(sim->own_cap, &sim->own_gid, sim->own_cap, &sim->own_kind, sim->own_cap, &sim->own_m, 3 * sim->own_cap, &sim->xref));
+    PetscCall(PetscMalloc6(sim->own_cap, &sim->own_gid, sim->own_cap, &sim->own_kind, sim->own_cap, &sim->own_group, sim->own_cap, &sim->own_m, 3 * sim->own_cap, &sim->xref, 3 * sim->own_cap, &sim->own_x0));
     PetscCall(PetscMalloc4(sim->own_cap, &sim->perm, sim->own_cap, &sim->keys, 3 * sim->own_cap, &sim->pwork, sim->own_cap, &sim->iwork));
   }
   PetscCall(SortParticles(sim));
@@ -213,10 +212,12 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
       u[STATE_DOF * i + d]     = f.x[3 * i + d];
       u[STATE_DOF * i + 3 + d] = f.v[3 * i + d];
       sim->xref[3 * i + d]     = f.x[3 * i + d];
+      sim->own_x0[3 * i + d]   = f.x0[3 * i + d];
     }
     u[STATE_DOF * i + 6] = f.rho[i];
     sim->own_gid[i]      = f.gid[i];
     sim->own_kind[i]     = f.kind[i];
+    sim->own_group[i]    = f.group[i];
     sim->own_m[i]        = f.m[i];
   }
   PetscCall(ParticlesRestoreFields(sim->sw, &f));
@@ -281,7 +282,7 @@ PetscErrorCode SimRun(Sim *sim)
     Vec F;
     // One RHS evaluation at t = 0 gives the maxima for the first CFL step (a restart has them).
     PetscCall(VecDuplicate(sim->U, &F));
-    PetscCall(SimComputeRHS(sim, sim->U, F));
+    PetscCall(SimComputeRHS(sim, t, sim->U, F));
     PetscCall(VecDestroy(&F));
   }
   // A checkpoint holds the state before the step's outputs: a restart does them again, as the
@@ -296,6 +297,7 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(TSSetTimeStep(sim->ts, dt));
     PetscCall(TSStep(sim->ts));
     PetscCall(TSGetTime(sim->ts, &t));
+    PetscCall(SimApplyMotion(sim, t));
     step++;
     PetscCall(SimCheckStep(sim, step, t, dt, &st));
     if (st.displacement > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
@@ -322,7 +324,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(OutputDestroy(&sim->out));
   PetscCall(TSDestroy(&sim->ts));
   PetscCall(VecDestroy(&sim->U));
-  PetscCall(PetscFree4(sim->own_gid, sim->own_kind, sim->own_m, sim->xref));
+  PetscCall(PetscFree6(sim->own_gid, sim->own_kind, sim->own_group, sim->own_m, sim->xref, sim->own_x0));
   PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
   PetscCall(PetscFree6(sim->work.v, sim->work.rho, sim->work.p, sim->work.c, sim->work.m, sim->work.kind));
   PetscCall(PetscFree(sim->work.active));
@@ -330,5 +332,6 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(HaloDestroy(&sim->halo));
   PetscCall(DMDestroy(&sim->sw));
   PetscCall(DomainDestroy(&sim->dom));
+  PetscCall(GeometryDestroy(&sim->geo));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -28,7 +28,7 @@ sph_mpi_test(halo_zslabs_np3 3 $<TARGET_FILE:test_halo> -da_processors_x 1 -da_p
 
 # RHS and a 300-step dam break against the 1-rank run; conservation across migrations.
 # A low, wide column that spans the rank borders of every layout.
-set(SMALL_DAM -sph_dp 0.00714375 -sph_fluid_box 0,0,0,0.2,0.02286,0.06 -ts_max_steps 300 -sph_output_interval 0 -sph_probe_interval 0)
+set(SMALL_DAM -sph_dp 0.00714375 -column_box 0,0,0,0.2,0.02286,0.06 -ts_max_steps 300 -sph_output_interval 0 -sph_probe_interval 0)
 foreach(np 1 2 3 4)
   sph_mpi_test(parallel_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_np${np})
 endforeach()
@@ -44,7 +44,7 @@ set_tests_properties(dambreak_front PROPERTIES FIXTURES_REQUIRED dambreak)
 # Time integration through PETSc TS: a free-falling cube's centre of mass.
 add_executable(test_freefall test_freefall.cpp)
 target_link_libraries(test_freefall PRIVATE sphcore)
-set(FREEFALL -sph_tank 0 -sph_fluid_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
+set(FREEFALL -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
     -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir freefall_output -test_dt 1e-4)
 sph_mpi_test(freefall_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type euler -test_order 1)
 sph_mpi_test(freefall_rk2a 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type 2a -test_exact)
@@ -52,7 +52,7 @@ sph_mpi_test(freefall_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_
 sph_mpi_test(freefall_midpoint_theta 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
 
 # A particle leaving the domain is reported, then removed or (-sph_outside error) stops the run.
-set(FALLOUT -sph_tank 0 -sph_fluid_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1
+set(FALLOUT -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1
     -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir fallout_output)
 add_test(NAME outside_error COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail
   --regex "particle [0-9]+ \\(kind 0\\) left the domain at step [0-9]+, t = [0-9.e-]+ s: position" --regex "particles left the domain"
@@ -64,3 +64,33 @@ set_tests_properties(outside_error outside_remove PROPERTIES ENVIRONMENT "${SPH_
 
 # Geometry and prescribed motion.
 include(${CMAKE_CURRENT_SOURCE_DIR}/geometry.cmake OPTIONAL)
+
+# ParaView itself opens the dam break's XDMF time series and renders it (headless, own Xvfb).
+find_program(SPH_PVBATCH pvbatch)
+if(SPH_PVBATCH)
+  add_test(NAME paraview_open COMMAND ${SPH_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.py dambreak_ci/particles.xdmf 13280 8 dambreak_ci/paraview.png)
+  set_tests_properties(paraview_open PROPERTIES FIXTURES_REQUIRED dambreak)
+else()
+  message(WARNING "pvbatch not found (Debian package paraview): the ParaView test is not registered; tools/install-deps installs it")
+endif()
+
+# Checkpoint and restart: a split, killed or signalled run ends in the straight run's state.
+set(RESTART_CASE ${SMALL_DAM} -sph_output_interval 0.004 -sph_probe_interval 0.001 ${SPH_OPTS})
+list(REMOVE_ITEM RESTART_CASE -ts_max_steps 300)
+set(RESTART ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py)
+add_test(NAME restart_np2 COMMAND ${RESTART} equal --np 2 --dir restart_np2 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
+add_test(NAME restart_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
+add_test(NAME restart_after_kill COMMAND ${RESTART} kill --np 2 --dir restart_after_kill -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
+add_test(NAME restart_sigterm COMMAND ${RESTART} sigterm --np 2 --dir restart_sigterm -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
+set_tests_properties(restart_np2 restart_np2_to_np3 restart_after_kill restart_sigterm PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+
+# Bad input: a table of invalid options, each stopping the run with a message naming it.
+add_test(NAME bad_input COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py --
+  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 20 ${SPH_OPTS})
+set_tests_properties(bad_input PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+
+# Blow-up: a time step far too large is caught, reported with the particle, and leaves a snapshot.
+add_test(NAME blowup COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail
+  --regex "the run failed at step [0-9]+, t = [0-9.e-]+ s: particle [0-9]+ \\(kind [0-9]\\) has a" --regex "writing the state for inspection" --regex "output [0-9]+: t = [0-9.]+ s, step [1-9][0-9]*, [0-9]+ particles -> blowup_output/particles_"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -sph_dt 2e-3 -sph_output_dir blowup_output ${SPH_OPTS})
+set_tests_properties(blowup PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")

@@ -122,7 +122,7 @@ static PetscErrorCode RunCase(MPI_Comm comm, const char *outdir, Result *res)
   PetscCall(SimCreate(comm, &sim));
   PetscCall(Perturb(&sim));
   PetscCall(VecDuplicate(sim.U, &F));
-  PetscCall(SimComputeRHS(&sim, sim.U, F));
+  PetscCall(SimComputeRHS(&sim, 0.0, sim.U, F));
   PetscCall(GatherVec(&sim, F, res->rhs));
   PetscCall(VecDestroy(&F));
   PetscCall(SimDestroy(&sim));

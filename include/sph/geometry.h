@@ -1,25 +1,102 @@
 #pragma once
-// The case's initial particles, from options: fluid boxes and a tank of boundary particles,
-// all on a lattice of spacing dp.
+// The case's initial particles: a list of named objects (-sph_objects tank,column), each a
+// shape filled with fluid or wall particles, all on one lattice of spacing dp. Object NAME
+// reads its options with the prefix NAME_, e.g.
+//   -sph_objects tank,column
+//   -tank_shape box -tank_kind wall -tank_box 0,0,0,0.34,0.023,0.14 -tank_hollow true -tank_layers 3
+//   -column_shape box -column_kind fluid -column_box 0,0,0,0.057,0.023,0.114
+// Shapes (-NAME_shape):
+//   box        -NAME_box xmin,ymin,zmin,xmax,ymax,zmax
+//   cylinder   -NAME_center (centre of the near end), -NAME_axis (default 0,0,1, towards the far
+//              end), -NAME_radius, -NAME_length
+//   sphere     -NAME_center, -NAME_radius
+//   bathymetry a bed z = f(x,y) over -NAME_region xmin,ymin,xmax,ymax, filled with wall particles
+//              for f - layers dp < z <= f; -NAME_profile flat (-NAME_z0), slope (a beach rising
+//              along +x: f = z0 + max(0, x - slope_start) tan(slope_angle degrees)), step
+//              (f = z0, plus step_height for x >= step_x) or file (-NAME_file: a line
+//              "nx ny x0 y0 dx dy", then ny rows of nx heights, row j at y0 + j dy, column i at
+//              x0 + i dx, interpolated bilinearly; '#' starts a comment; the region defaults to
+//              the grid).
+// -NAME_kind fluid|wall (a bathymetry is a wall); a wall with -NAME_motion (motion.h) is a
+// moving wall, KIND_MOVING. Solid shapes are filled. A wall with -NAME_hollow true is a
+// container: its wall is -NAME_layers (default 3) lattice layers outside the given surface
+// (which is the inside). Its top is open unless -NAME_lid true: a box's top is its +z face, a
+// cylinder's its far end (center + length axis), so a hollow cylinder with -NAME_lid true is
+// closed at both ends, with the default -NAME_lid false a cup open at the far end; a hollow
+// sphere is a closed shell.
+// Every particle sits on one lattice: origin + (i + 1/2) dp along each axis.
+// Without -sph_objects the case is the built-in dam break: objects tank (a hollow box, inner
+// faces [0,6a] x [0,0.4a] x [0,2.5a], open top) and column (fluid [0,a] x [0,0.4a] x [0,2a]),
+// a = 0.05715 m, dp = a/10; -tank_* and -column_* options still change them.
 #include "sph/domain.h"
+#include "sph/motion.h"
 #include "sph/physics.h"
 
-#define GEOMETRY_MAX_BOXES 16
+#define GEOMETRY_MAX_OBJECTS 16
+#define GEOMETRY_NAME_LEN    64
+
+typedef enum { SHAPE_BOX = 0, SHAPE_CYLINDER, SHAPE_SPHERE, SHAPE_BATHYMETRY } GeometryShape;
+typedef enum { PROFILE_FLAT = 0, PROFILE_SLOPE, PROFILE_STEP, PROFILE_FILE } BathymetryProfile;
+extern const char *const GeometryShapes[];
+extern const char *const BathymetryProfiles[];
+
+// A bed surface z = f(x, y) over region, filled for f - layers dp < z <= f.
+typedef struct {
+  PetscReal         region[4];   // xmin,ymin,xmax,ymax [m]
+  BathymetryProfile profile;
+  PetscReal         z0;          // flat: the bed height; slope, step: before the beach or step [m]
+  PetscReal         slope_start; // slope: x where the beach begins to rise [m]
+  PetscReal         slope_angle; // slope: angle to the horizontal [degrees]
+  PetscReal         step_x;      // step: x of the step [m]
+  PetscReal         step_height; // step: its height [m]
+  char              file[PETSC_MAX_PATH_LEN];
+  PetscInt          nx, ny;      // file: samples along x and y
+  PetscReal         x0, y0, dx, dy;
+  PetscReal        *height;      // file: height[j nx + i] at (x0 + i dx, y0 + j dy), PetscMalloc'd
+} Bathymetry;
 
 typedef struct {
-  PetscReal dp;                              // -sph_dp: lattice spacing [m]
-  PetscInt  nfluid;                          // number of fluid boxes
-  PetscReal fluid[GEOMETRY_MAX_BOXES][6];    // -sph_fluid_box: xmin,ymin,zmin,xmax,ymax,zmax (repeat for more)
-  PetscBool tank;                            // a tank was given
-  PetscReal tank_box[6];                     // -sph_tank_box: inner faces of the tank
-  PetscInt  tank_layers;                     // -sph_tank_layers
-  PetscBool tank_lid;                        // -sph_tank_lid
-  PetscReal bbox[6];                         // box holding every particle (centres +- dp/2)
-  PetscReal Hmax;                            // tallest fluid column [m]
+  char          name[GEOMETRY_NAME_LEN];
+  GeometryShape shape;
+  ParticleKind  kind;      // KIND_FLUID, KIND_WALL, or KIND_MOVING (a wall with a motion)
+  PetscBool     hollow;    // walls: a container, the wall outside the surface
+  PetscBool     lid;       // hollow box: closed at the top; hollow cylinder: closed at the far end
+  PetscInt      layers;    // wall thickness in lattice layers (hollow shapes, bathymetry)
+  PetscReal     box[6];    // box: xmin,ymin,zmin,xmax,ymax,zmax [m]
+  PetscReal     center[3]; // cylinder: centre of its near end; sphere: centre [m]
+  PetscReal     axis[3];   // cylinder: unit axis, from the near end to the far end
+  PetscReal     radius, length;
+  Bathymetry    bed;
+  Motion        motion;    // walls: prescribed motion (MOTION_NONE: fixed)
+  PetscReal     extent[6]; // box holding every point the object can claim [m]
+  PetscInt      lo[3], hi[3]; // lattice sites that can lie in extent: lo <= i <= hi
+  PetscInt64    count;     // particles it made
+  PetscInt64    carved;    // fluid: sites inside it that a wall took
+  PetscReal     pbox[6];   // box of its particles (centres +- dp/2)
+} GeometryObject;
+
+typedef struct {
+  PetscReal      dp;                // -sph_dp: lattice spacing [m]
+  PetscReal      origin[3];         // -sph_lattice_origin: sites at origin + (i + 1/2) dp
+  PetscInt       nobj;
+  GeometryObject obj[GEOMETRY_MAX_OBJECTS]; // in -sph_objects order; index = particles' group
+  PetscInt       nwall;             // wall objects (fixed or moving)
+  PetscInt       nmoving;           // moving wall objects
+  PetscInt64     count;             // particles of every object
+  PetscInt       lo[3], hi[3];      // lattice sites that any object can claim
+  PetscReal      bbox[6];           // box holding every particle (centres +- dp/2)
+  PetscReal      fluid_bbox[6];     // box holding every fluid particle (centres +- dp/2)
+  PetscReal      Hmax;              // tallest fluid object: its z extent [m]
 } Geometry;
 
+// Reads the objects, checks them and counts their particles (every rank enumerates the
+// lattice), so errors come before any particle is made.
 PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, Geometry *geo);
+// Every object's particles must lie inside the domain [lo, hi]: an error names the object.
+PetscErrorCode GeometryCheckDomain(MPI_Comm comm, const Geometry *geo, const PetscReal lo[3], const PetscReal hi[3]);
 PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer);
-// Creates on each rank the particles its cells own: boundary first, then fluid; global ids
-// follow that enumeration. Density is hydrostatic (EOS inverse) under each fluid box.
+// Creates on each rank the particles its cells own. Each lattice site (k, j, i order) goes to
+// the first wall object that holds it, else to the first fluid object; global ids count the
+// sites in that order, so they do not depend on the rank count. Density is hydrostatic.
 PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, const Domain *dom, DM sw);
+PetscErrorCode GeometryDestroy(Geometry *geo);

@@ -4,6 +4,16 @@
 #include <petscsys.h>
 #include "sph/compat.h"
 
+// Reading the options of a named object (prefix "NAME_"), between PetscOptionsBegin/End; errors
+// name the object, the option and the value. Used here and in geometry.cpp.
+// A vector of exactly n reals; unit: normalised (an error if zero); given (may be NULL): it was set.
+PetscErrorCode ObjectOptionsVector(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscInt n, PetscReal v[], PetscBool required, PetscBool unit, PetscBool *given);
+// A real in the given range (an error outside it).
+typedef enum { OBJECT_REAL_ANY, OBJECT_REAL_POSITIVE, OBJECT_REAL_NONNEGATIVE } ObjectRealRange;
+PetscErrorCode ObjectOptionsReal(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscReal *v, PetscBool required, ObjectRealRange range);
+// One of list[0..n-1] (a PETSc enum list works); *value is the default and the result.
+PetscErrorCode ObjectOptionsChoice(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], const char *const list[], PetscInt n, PetscInt *value, PetscBool required);
+
 typedef enum { MOTION_NONE = 0, MOTION_VELOCITY, MOTION_SINE, MOTION_ROTATION, MOTION_ROTATION_SINE } MotionType;
 extern const char *const MotionTypes[];
 
@@ -18,7 +28,7 @@ typedef struct {
   PetscReal  axis[3];      // rotations: unit axis direction
   PetscReal  omega;        // MOTION_ROTATION: angular velocity [rad/s]; MOTION_ROTATION_SINE: its amplitude
   PetscReal  ramp;         // smooth start over this time [s] (0: none)
-  PetscReal  start;        // the motion begins at this time [s]
+  PetscReal  start;        // the motion begins at this time [s]; before it the wall is at rest
 } Motion;
 
 // Reads the motion of one object from options with the given prefix, e.g. prefix "paddle_"

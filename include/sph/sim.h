@@ -33,8 +33,8 @@ typedef struct {
   Vec       U;             // owned state, STATE_DOF per particle, in swarm order
   PetscInt  nown;
   PetscInt64 *own_gid;     // owned particles' static data, in swarm order
-  PetscInt   *own_kind;
-  PetscReal  *own_m, *xref; // mass; positions at the last rebuild
+  PetscInt   *own_kind, *own_group;
+  PetscReal  *own_m, *xref, *own_x0; // mass; positions at the last rebuild; at t = 0 (motion)
   PetscInt   own_cap;
   PetscInt  *perm;         // sort work
   PetscInt64 *keys;
@@ -54,7 +54,8 @@ PetscErrorCode SimDestroy(Sim *sim);
 
 // Pieces the tests use directly.
 PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t); // migrate, sort, halo, new U
-PetscErrorCode SimComputeRHS(Sim *sim, Vec U, Vec F);             // the TS RHS
+PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F); // the TS RHS
+PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t);             // moving walls to their law at t
 PetscErrorCode SimSyncSwarm(Sim *sim);                            // U -> swarm fields, pressure
 PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step from the last RHS maxima
 PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, StepStatus *st); // health, displacement, progress

@@ -1,0 +1,44 @@
+# Geometry objects and prescribed motion (included by tests/CMakeLists.txt).
+add_executable(test_geometry test_geometry.cpp)
+target_link_libraries(test_geometry PRIVATE sphcore)
+
+# Shapes against their volumes, overlaps, bed files, the default dam break: on 1 and 3 ranks.
+foreach(np 1 3)
+  foreach(case shapes overlap bedfile default)
+    sph_mpi_test(geometry_${case}_np${np} ${np} $<TARGET_FILE:test_geometry> -test_case ${case})
+  endforeach()
+endforeach()
+sph_mpi_test(motion_laws 1 $<TARGET_FILE:test_geometry> -test_case motion)
+
+# Bad geometry input: sph stops before any work, naming the object and the value.
+# sph_geometry_error(NAME REGEX OPTIONS...)
+function(sph_geometry_error name regex)
+  add_test(NAME geometry_error_${name} COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail --regex ${regex}
+    -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> ${ARGN} ${SPH_OPTS})
+  set_tests_properties(geometry_error_${name} PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+endfunction()
+set(GEO_D ${CMAKE_CURRENT_BINARY_DIR})
+file(WRITE ${GEO_D}/bed_short_row.txt "# nx ny x0 y0 dx dy\n3 2 0 0 0.1 0.1\n0 0 0\n0 0\n")
+file(WRITE ${GEO_D}/bed_not_a_number.txt "3 2 0 0 0.1 0.1\n0 0 0\n0 x1 0\n")
+file(WRITE ${GEO_D}/bed_nx1.txt "1 2 0 0 0.1 0.1\n0\n0\n")
+set(WATER -sph_dp 0.01 -water_shape box -water_kind fluid -water_box 0,0,0.1,0.1,0.1,0.2)
+set(BED ${WATER} -sph_objects water,bed -bed_shape bathymetry -bed_profile file)
+sph_geometry_error(unknown_shape "object ball: unknown -ball_shape cone" ${WATER} -sph_objects water,ball -ball_shape cone)
+sph_geometry_error(unknown_kind "object ball: unknown -ball_kind sand" ${WATER} -sph_objects water,ball -ball_shape sphere -ball_kind sand)
+sph_geometry_error(negative_radius "object ball: -ball_radius -0.1 must be positive" ${WATER} -sph_objects water,ball -ball_shape sphere -ball_kind wall -ball_center 0,0,0 -ball_radius -0.1)
+sph_geometry_error(missing_box "object lid: -lid_box is required" ${WATER} -sph_objects water,lid -lid_shape box -lid_kind wall)
+sph_geometry_error(zero_axis "object pipe: -pipe_axis is a direction and must not be zero" ${WATER} -sph_objects water,pipe -pipe_shape cylinder -pipe_kind wall -pipe_center 0,0,0 -pipe_axis 0,0,0 -pipe_radius 0.1 -pipe_length 0.1)
+sph_geometry_error(bed_unreadable "object bed: cannot read bathymetry file no_such_bed.txt" ${BED} -bed_file no_such_bed.txt)
+sph_geometry_error(bed_count "object bed: bathymetry file .*bed_short_row.txt line 4: row 1 has 2 heights, expected nx = 3" ${BED} -bed_file ${GEO_D}/bed_short_row.txt)
+sph_geometry_error(bed_not_a_number "object bed: bathymetry file .*bed_not_a_number.txt line 3: 'x1' is not a number" ${BED} -bed_file ${GEO_D}/bed_not_a_number.txt)
+sph_geometry_error(bed_nx "object bed: bathymetry file .*bed_nx1.txt line 1: nx 1 must be an integer of at least 2" ${BED} -bed_file ${GEO_D}/bed_nx1.txt)
+sph_geometry_error(fluid_carved "object water makes no particles: walls take 1000 of its 1000 lattice sites" ${WATER} -sph_objects water,rock -rock_shape box -rock_kind wall -rock_box 0,0,0,0.2,0.2,0.3)
+sph_geometry_error(no_fluid "the case has no fluid" -sph_objects rock -rock_shape box -rock_kind wall -rock_box 0,0,0,0.2,0.2,0.3)
+sph_geometry_error(bad_motion "object paddle: -paddle_period 0.? must be positive" ${WATER} -sph_objects water,paddle -paddle_shape box -paddle_kind wall -paddle_box 0.2,0,0,0.22,0.1,0.2 -paddle_motion sine -paddle_direction 1,0,0 -paddle_amplitude 0.01 -paddle_period 0)
+# An object outside -sph_domain: GeometryCheckDomain, called as SimReadOptions orders it.
+set(FAR ${WATER} -sph_objects water,far -far_shape sphere -far_kind wall -far_center 1,1,1 -far_radius 0.1)
+add_test(NAME geometry_error_outside_domain COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail --regex "object far lies entirely outside -sph_domain"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:test_geometry> -test_case domain ${FAR} -sph_domain -0.1,-0.1,-0.1,0.3,0.3,0.3 ${SPH_OPTS})
+add_test(NAME geometry_inside_domain COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "every object lies inside -sph_domain"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:test_geometry> -test_case domain ${FAR} -sph_domain -0.1,-0.1,-0.1,1.2,1.2,1.2 ${SPH_OPTS})
+set_tests_properties(geometry_error_outside_domain geometry_inside_domain PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
