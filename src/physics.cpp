@@ -19,7 +19,7 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   PetscCall(PetscOptionsReal("-sph_rho0", "Reference density [kg/m^3]", NULL, ph->rho0, &ph->rho0, NULL));
   PetscCall(PetscOptionsReal("-sph_c0", "Reference speed of sound [m/s] (default: 10 sqrt(|g| Hmax))", NULL, ph->c0, &ph->c0, &set));
   PetscCall(PetscOptionsReal("-sph_gamma", "Exponent of the Tait equation of state", NULL, ph->gamma, &ph->gamma, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_gravity", "Body acceleration gx,gy,gz [m/s^2]", NULL, ph->g, &ng, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_gravity", "Body acceleration gx,gy,gz [m/s^2] (default 0,0,-9.81)", NULL, ph->g, &ng, NULL));
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (Monaghan)", NULL, ph->alpha, &ph->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (Monaghan)", NULL, ph->beta, &ph->beta, NULL));
   PetscCall(PetscOptionsReal("-sph_xsph", "XSPH coefficient epsilon (0 disables)", NULL, ph->eps_xsph, &ph->eps_xsph, NULL));

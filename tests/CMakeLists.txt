@@ -1,6 +1,6 @@
 # Unit and parallel tests. MPI tests run through mpiexec with --oversubscribe (more ranks than
 # cores) and, as CI runs as root, with Open MPI's permission to do so.
-set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 set(SPH_OPTS -skip_petscrc)
 # Debian's python3 has numpy, h5py and matplotlib; a pyenv python3 first in PATH may not.
 find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -94,3 +94,26 @@ add_test(NAME blowup COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py
   --regex "the run failed at step [0-9]+, t = [0-9.e-]+ s: particle [0-9]+ \\(kind [0-9]\\) has a" --regex "writing the state for inspection" --regex "output [0-9]+: t = [0-9.]+ s, step [1-9][0-9]*, [0-9]+ particles -> blowup_output/particles_"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -sph_dt 2e-3 -sph_output_dir blowup_output ${SPH_OPTS})
 set_tests_properties(blowup PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+
+# Moving walls follow their law exactly across migrations (a stirrer spun fast for the test).
+add_executable(test_motion_run test_motion_run.cpp)
+target_link_libraries(test_motion_run PRIVATE sphcore)
+set(STIRRER -options_file ${PROJECT_SOURCE_DIR}/cases/mixing_tank.opts -sph_dp 0.02 -ts_max_steps 200 -blade1_omega 20 -blade1_ramp 0
+    -blade2_omega 20 -blade2_ramp 0 -sph_output_interval 0 -sph_checkpoint_final false)
+sph_mpi_test(motion_stirrer_np1 1 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph_output_dir motion_np1)
+sph_mpi_test(motion_stirrer_np3 3 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph_output_dir motion_np3)
+
+# No leak: the CI dam break, and a tank sloshed by a piston for three periods, on 1 and 3 ranks.
+add_test(NAME leak_dambreak COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_ci --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
+set_tests_properties(leak_dambreak PROPERTIES FIXTURES_REQUIRED dambreak)
+set(SLOSH -options_file ${PROJECT_SOURCE_DIR}/cases/piston_slosh.opts -sph_output_interval 0.25)
+foreach(np 1 3)
+  sph_mpi_test(slosh_run_np${np} ${np} $<TARGET_FILE:sph> ${SLOSH} -sph_output_dir slosh_np${np})
+  set_tests_properties(slosh_run_np${np} PROPERTIES FIXTURES_SETUP slosh_np${np})
+  add_test(NAME leak_slosh_np${np} COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py slosh_np${np} --box 0,0,0,0.46,0.08,inf --margin 0.01)
+  set_tests_properties(leak_slosh_np${np} PROPERTIES FIXTURES_REQUIRED slosh_np${np})
+endforeach()
+
+# -help lists every option the code reads, and docs/options.md is what -help prints.
+add_test(NAME options_doc COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_options_doc.py $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
+set_tests_properties(options_doc PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
