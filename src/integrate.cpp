@@ -84,10 +84,11 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax)
   for (PetscInt c = 0; c < cl->ncell; c++) {
     const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]);
+    const PetscInt R           = cl->reach;
     PetscBool      near_active = PETSC_FALSE;
-    for (PetscInt k = PetscMax(ck - 1, 0); k <= PetscMin(ck + 1, cl->n[2] - 1) && !near_active; k++)
-      for (PetscInt j = PetscMax(cj - 1, 0); j <= PetscMin(cj + 1, cl->n[1] - 1) && !near_active; j++)
-        for (PetscInt i = PetscMax(ci - 1, 0); i <= PetscMin(ci + 1, cl->n[0] - 1); i++)
+    for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1) && !near_active; k++)
+      for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1) && !near_active; j++)
+        for (PetscInt i = PetscMax(ci - R, 0); i <= PetscMin(ci + R, cl->n[0] - 1); i++)
           if (w->active[(k * cl->n[1] + j) * cl->n[0] + i]) {
             near_active = PETSC_TRUE;
             break;

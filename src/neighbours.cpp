@@ -1,14 +1,18 @@
 #include "sph/neighbours.h"
 #include "sph/log.h"
 
-PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, CellList *cl)
+PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, PetscInt split, CellList *cl)
 {
   PetscFunctionBeginUser;
+  PetscCheck(split >= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "cell split %" PetscInt_FMT " must be at least 1", split);
   PetscCall(PetscMemzero(cl, sizeof(*cl)));
+  cl->split = split;
+  cl->reach = split; // sub-cells are >= support/split wide
   cl->ncell = 1;
   for (PetscInt d = 0; d < 3; d++) {
-    cl->lo[d] = PetscMax(0, dom->own_lo[d] - layers);
-    cl->n[d]  = PetscMin(dom->n[d], dom->own_hi[d] + layers) - cl->lo[d];
+    cl->size[d] = dom->cell[d] / split;
+    cl->lo[d]   = PetscMax(0, dom->own_lo[d] - layers) * split;
+    cl->n[d]    = PetscMin(dom->n[d], dom->own_hi[d] + layers) * split - cl->lo[d];
     cl->ncell *= cl->n[d];
   }
   PetscCall(PetscMalloc1(cl->ncell + 1, &cl->start));
@@ -40,7 +44,12 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   for (PetscInt i = 0; i < np; i++) {
     const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
     PetscInt         c[3];
-    for (PetscInt d = 0; d < 3; d++) c[d] = PetscMin(PetscMax(DomainCellIndex(dom, d, x[d]) - cl->lo[d], 0), cl->n[d] - 1);
+    for (PetscInt d = 0; d < 3; d++) {
+      // The sub-cell, clamped to the global grid (as DomainCellIndex) and then to the local one.
+      PetscInt g = (PetscInt)std::floor((x[d] - dom->lo[d]) / cl->size[d]);
+      g          = PetscMin(PetscMax(g, 0), dom->n[d] * cl->split - 1);
+      c[d]       = PetscMin(PetscMax(g - cl->lo[d], 0), cl->n[d] - 1);
+    }
     cl->cellof[i] = (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];
     cl->start[cl->cellof[i] + 1]++;
   }

@@ -58,7 +58,7 @@ PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out)
   out->nlocal   = -1;
   PetscOptionsBegin(comm, NULL, "Output options", NULL);
   PetscCall(PetscOptionsString("-sph_output_dir", "Folder for the snapshots and particles.xdmf, created with its parents (default output)", "OutputSetFromOptions", out->dir, out->dir, sizeof(out->dir), NULL));
-  PetscCall(PetscOptionsReal("-sph_output_interval", "Time between snapshots [s] (<= 0: first and last only; default 0.01)", "OutputSetFromOptions", out->interval, &out->interval, NULL));
+  PetscCall(PetscOptionsReal("-sph_output_interval", "Time between snapshots [s] (0: first and last only; < 0: none; default 0.01)", "OutputSetFromOptions", out->interval, &out->interval, NULL));
   PetscOptionsEnd();
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank == 0) err = MakeWritableDir(out->dir);

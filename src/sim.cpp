@@ -3,6 +3,7 @@
 #include "sph/log.h"
 #include <algorithm>
 #include <cmath>
+#include <sys/resource.h>
 
 static PetscErrorCode RHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx)
 {
@@ -58,17 +59,20 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->hfac     = 1.2;
   sim->cfl      = 0.2;
   sim->dt_fixed = 0;
+  sim->cell_split = 1;
   PetscReal skin = 0.4; // in units of h
   PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
   PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp", NULL, sim->hfac, &sim->hfac, NULL));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
+  PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
   PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = 2h + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
   PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by 2h, and by its height above)", NULL, dom, &nd, &dom_set));
   PetscOptionsEnd();
   PetscCheck(sim->hfac >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hfac %g must be at least 1", (double)sim->hfac);
   PetscCheck(sim->cfl > 0 && sim->cfl <= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)sim->cfl);
   PetscCheck(sim->dt_fixed >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dt %g must not be negative", (double)sim->dt_fixed);
+  PetscCheck(sim->cell_split >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cell_split %" PetscInt_FMT " must be at least 1", sim->cell_split);
   PetscCheck(skin > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be positive", (double)skin);
   PetscCheck(!dom_set || nd == 6, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_domain takes 6 values, got %" PetscInt_FMT, nd);
 
@@ -107,7 +111,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   const PetscInt  layers = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
-  PetscCall(CellListCreate(&sim->dom, layers, &sim->cl));
+  PetscCall(CellListCreate(&sim->dom, layers, sim->cell_split, &sim->cl));
   PetscCall(SimRebuild(sim, ri.step, ri.time));
   PetscCall(SimSetUpTS(sim));
   PetscCall(ProbesSetFromOptions(comm, &sim->geo, sim->out.dir, &sim->probes));
@@ -253,7 +257,7 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
   PetscCall(VecGetArrayRead(sim->U, &u));
   PetscCall(ProbesSample(&sim->probes, sim->comm, sim->nown, u, sim->own_kind, step, t, last));
   PetscCall(VecRestoreArrayRead(sim->U, &u));
-  if (last || t >= sim->out.next - 1e-12) {
+  if (sim->out.interval >= 0 && (last || t >= sim->out.next - 1e-12)) {
     PetscCall(SimSyncSwarm(sim));
     PetscCall(OutputWrite(&sim->out, sim->sw, t, step));
   }
@@ -313,6 +317,13 @@ PetscErrorCode SimRun(Sim *sim)
   PetscCall(PetscTime(&w1));
   PetscInt ntot;
   PetscCall(DMSwarmGetSize(sim->sw, &ntot));
+  // Peak resident memory, summed over ranks (bytes per particle: what a larger run will need).
+  struct rusage  ru;
+  PetscLogDouble rss, rss_sum;
+  getrusage(RUSAGE_SELF, &ru);
+  rss = 1024.0 * ru.ru_maxrss;
+  PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -20,6 +20,8 @@ int main(int argc, char **argv)
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-n", &N, NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-radius", &radius, NULL));
+  PetscInt split = 2;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-split", &split, NULL));
   // The same random set on every rank: global id = index.
   std::mt19937_64                        gen(12345);
   std::uniform_real_distribution<double> U01(0, 1);
@@ -64,7 +66,7 @@ int main(int argc, char **argv)
   CellList        cl;
   const PetscInt  layers = (PetscInt)std::ceil(halo.width / PetscMin(dom.cell[0], PetscMin(dom.cell[1], dom.cell[2]))) + 1;
   std::vector<PetscInt64> gown(mine.begin(), mine.end());
-  PetscCall(CellListCreate(&dom, layers, &cl));
+  PetscCall(CellListCreate(&dom, layers, split, &cl));
   PetscCall(CellListBuild(&cl, &dom, n, u.data(), gown.data(), halo.n, halo.state, halo.gid, STATE_DOF));
   for (PetscInt c = 0; c < cl.ncell; c++)
     for (PetscInt s = cl.start[c]; s < cl.start[c + 1]; s++) {

@@ -1,37 +1,87 @@
 #pragma once
-// Smoothing kernels W(r, h) and their gradients. Support radius 2h.
+// Smoothing kernels W(r, h) in 3D and their gradients: the cubic spline and Wendland C2
+// (support 2h) and the quintic spline (support 3h). k->support is the radius beyond which
+// W = 0; the cell grid and the halo are built from it.
 #include <petscsys.h>
 #include <cmath>
 #include "sph/compat.h"
 
-typedef enum { KERNEL_CUBIC = 0 } KernelType;
+typedef enum { KERNEL_CUBIC = 0, KERNEL_WENDLAND = 1, KERNEL_QUINTIC = 2 } KernelType;
 extern const char *const KernelTypes[];
 
 typedef struct {
   KernelType type;
   PetscReal  h, inv_h, support, support2;
-  PetscReal  sigma; // 3D normalisation: 1/(pi h^3) for the cubic spline
+  PetscReal  sigma; // 3D normalisation: cubic 1/(pi h^3), Wendland C2 21/(16 pi h^3), quintic 1/(120 pi h^3)
+  PetscReal  cF;    // sigma / h^2, the factor of KernelF
 } Kernel;
 
 PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h);
 
-// Cubic spline (Monaghan & Lattanzio 1985), q = r/h in [0, 2).
+// W(r), q = r/h:
+//   cubic (Monaghan & Lattanzio 1985), q < 2:  sigma (1 - 3/2 q^2 + 3/4 q^3) for q < 1, sigma/4 (2 - q)^3 for 1 <= q < 2
+//   Wendland C2 (Wendland 1995), q < 2:        sigma (1 - q/2)^4 (2q + 1)
+//   quintic spline (Morris et al. 1997), q < 3: sigma ((3 - q)^5 - 6 (2 - q)^5 + 15 (1 - q)^5), terms only where positive
 static inline PetscReal KernelW(const Kernel *k, PetscReal r)
 {
   const PetscReal q = r * k->inv_h;
-  if (q >= 2.0) return 0.0;
-  if (q < 1.0) return k->sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-  const PetscReal t = 2.0 - q;
-  return k->sigma * 0.25 * t * t * t;
+  switch (k->type) {
+  case KERNEL_WENDLAND: {
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q, t2 = t * t;
+    return k->sigma * t2 * t2 * (2.0 * q + 1.0);
+  }
+  case KERNEL_QUINTIC: {
+    if (q >= 3.0) return 0.0;
+    const PetscReal a = 3.0 - q, a2 = a * a;
+    PetscReal       w = a2 * a2 * a;
+    if (q < 2.0) {
+      const PetscReal b = 2.0 - q, b2 = b * b;
+      w -= 6.0 * b2 * b2 * b;
+      if (q < 1.0) {
+        const PetscReal c = 1.0 - q, c2 = c * c;
+        w += 15.0 * c2 * c2 * c;
+      }
+    }
+    return k->sigma * w;
+  }
+  default: { // KERNEL_CUBIC
+    if (q >= 2.0) return 0.0;
+    if (q < 1.0) return k->sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const PetscReal t = 2.0 - q;
+    return k->sigma * 0.25 * t * t * t;
+  }
+  }
 }
 
-// (dW/dr)/r, so that grad_i W_ij = KernelF(r) * (x_i - x_j). Finite at r = 0.
+// (dW/dr)/r, so that grad_i W_ij = KernelF(r) * (x_i - x_j). Finite (and negative) at r = 0 for
+// all three kernels, so (x_ij . grad_i W_ij)/r_ij^2 = KernelF(r_ij) needs no regularisation.
 static inline PetscReal KernelF(const Kernel *k, PetscReal r)
 {
   const PetscReal q = r * k->inv_h;
-  const PetscReal c = k->sigma * k->inv_h * k->inv_h;
-  if (q >= 2.0) return 0.0;
-  if (q < 1.0) return c * (-3.0 + 2.25 * q);
-  const PetscReal t = 2.0 - q;
-  return -c * 0.75 * t * t / q;
+  switch (k->type) {
+  case KERNEL_WENDLAND: { // dW/dq = -5 q (1 - q/2)^3 sigma
+    if (q >= 2.0) return 0.0;
+    const PetscReal t = 1.0 - 0.5 * q;
+    return -5.0 * k->cF * t * t * t;
+  }
+  case KERNEL_QUINTIC: { // dW/dq = -5 sigma ((3 - q)^4 - 6 (2 - q)^4 + 15 (1 - q)^4)
+    if (q >= 3.0) return 0.0;
+    if (q < 1.0) return k->cF * (-120.0 + q * q * (120.0 - 50.0 * q)); // the bracket is 24 q - 24 q^3 + 10 q^4
+    const PetscReal a = 3.0 - q, a2 = a * a;
+    PetscReal       d = a2 * a2;
+    if (q < 2.0) {
+      const PetscReal b = 2.0 - q, b2 = b * b;
+      d -= 6.0 * b2 * b2;
+    }
+    return -5.0 * k->cF * d / q;
+  }
+  default: { // KERNEL_CUBIC
+    const PetscReal c = k->cF;
+    if (q >= 2.0) return 0.0;
+    if (q < 1.0) return c * (-3.0 + 2.25 * q);
+    const PetscReal t = 2.0 - q;
+    return -c * 0.75 * t * t / q;
+  }
+  }
 }

@@ -1,11 +1,15 @@
 #pragma once
-// Cell-linked list over owned + ghost particles on the DMDA's cells (this rank's cells plus
-// enough layers for the halo). Within a cell particles are ordered by global id, so every
+// Cell-linked list over owned + ghost particles on the DMDA's cells, each split into
+// split^3 sub-cells (this rank's cells plus enough layers for the halo). A particle's
+// neighbours lie within `reach` = split sub-cells along each axis: smaller sub-cells mean fewer
+// candidates per particle. Within a sub-cell particles are ordered by global id, so every
 // particle sees its neighbours in the same order on any number of ranks.
 #include "sph/domain.h"
 
 typedef struct {
-  PetscInt   lo[3], n[3]; // local grid: global cells lo[d] .. lo[d]+n[d]-1
+  PetscInt   split, reach; // sub-cells per DMDA cell along each axis; neighbour reach in sub-cells
+  PetscReal  size[3];     // sub-cell edges [m]
+  PetscInt   lo[3], n[3]; // local grid: global sub-cells lo[d] .. lo[d]+n[d]-1
   PetscInt   ncell;
   PetscInt   np, cap;     // particles binned, allocated
   PetscInt  *start;       // ncell+1: particles of cell c are sorted positions start[c] .. start[c+1]-1
@@ -15,8 +19,8 @@ typedef struct {
   PetscInt64 *gs;         // global ids in sorted order
 } CellList;
 
-// layers: cell layers added around this rank's cells (they must cover the halo width).
-PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, CellList *cl);
+// layers: DMDA cell layers added around this rank's cells (they must cover the halo width).
+PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, PetscInt split, CellList *cl);
 PetscErrorCode CellListDestroy(CellList *cl);
 // Bins n particles; x(i) = xa + i*stride for i < na, xb + (i-na)*stride after; gid likewise.
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
@@ -29,10 +33,11 @@ static inline void CellListForNeighbours(const CellList *cl, PetscInt s, PetscIn
 {
   const PetscInt  ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal xi = cl->xs[3 * s], yi = cl->xs[3 * s + 1], zi = cl->xs[3 * s + 2];
-  for (PetscInt k = PetscMax(ck - 1, 0); k <= PetscMin(ck + 1, cl->n[2] - 1); k++)
-    for (PetscInt j = PetscMax(cj - 1, 0); j <= PetscMin(cj + 1, cl->n[1] - 1); j++) {
+  const PetscInt  R  = cl->reach;
+  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
+    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
-      const PetscInt t0 = cl->start[row + PetscMax(ci - 1, 0)], t1 = cl->start[row + PetscMin(ci + 1, cl->n[0] - 1) + 1];
+      const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
       for (PetscInt t = t0; t < t1; t++) {
         const PetscReal dx[3] = {xi - cl->xs[3 * t], yi - cl->xs[3 * t + 1], zi - cl->xs[3 * t + 2]};
         const PetscReal r2    = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];

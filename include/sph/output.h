@@ -5,7 +5,7 @@
 
 typedef struct {
   char       dir[PETSC_MAX_PATH_LEN]; // -sph_output_dir
-  PetscReal  interval;                // -sph_output_interval [s] (<= 0: first and last only)
+  PetscReal  interval;                // -sph_output_interval [s] (0: first and last only; < 0: none)
   PetscReal  next;                    // next output time
   PetscInt   count;                   // snapshots written
   PetscInt   cap;                     // allocated entries of times/npoints

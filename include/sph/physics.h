@@ -1,24 +1,37 @@
 #pragma once
-// Weakly compressible SPH: Tait equation of state, continuity, momentum with Monaghan's
-// artificial viscosity, XSPH. The physics of one particle pair is PairInteraction below.
+// Weakly compressible SPH: Tait equation of state, continuity with optional density diffusion
+// (delta-SPH), momentum with Monaghan's artificial viscosity and an optional laminar viscosity,
+// XSPH. The physics of one particle pair is PairInteraction below; docs/model.md has the
+// equations.
 #include <petscviewer.h>
 #include "sph/kernel.h"
 
+// Density diffusion in the continuity equation: none, Molteni & Colagrossi (2009), or
+// Fourtakas et al. (2019), which diffuses only the dynamic part of the density difference.
+typedef enum { DELTA_SPH_NONE = 0, DELTA_SPH_MOLTENI = 1, DELTA_SPH_FOURTAKAS = 2 } DeltaSPHType;
+extern const char *const DeltaSPHTypes[];
+
 typedef struct {
-  PetscReal rho0;      // reference density [kg/m^3]
-  PetscReal c0;        // reference speed of sound [m/s]
-  PetscReal gamma;     // Tait exponent
-  PetscReal B;         // Tait stiffness rho0 c0^2 / gamma [Pa]
-  PetscReal g[3];      // body acceleration [m/s^2]
-  PetscReal alpha;     // artificial viscosity, linear term
-  PetscReal beta;      // artificial viscosity, quadratic term
-  PetscReal eps_xsph;  // XSPH coefficient (0 disables)
-  PetscReal eta2;      // 0.01 h^2, keeps mu_ij finite at r -> 0
-  Kernel    kernel;
+  PetscReal    rho0;      // reference density [kg/m^3]
+  PetscReal    c0;        // reference speed of sound [m/s]
+  PetscReal    gamma;     // Tait exponent
+  PetscReal    B;         // Tait stiffness rho0 c0^2 / gamma [Pa]
+  PetscReal    g[3];      // body acceleration [m/s^2]
+  PetscReal    alpha;     // artificial viscosity, linear term
+  PetscReal    beta;      // artificial viscosity, quadratic term
+  PetscReal    eps_xsph;  // XSPH coefficient (0 disables)
+  PetscReal    eta2;      // 0.01 h^2, keeps mu_ij finite at r -> 0
+  DeltaSPHType delta_sph; // density diffusion term
+  PetscReal    delta;     // its coefficient delta
+  PetscReal    delta_coef;// 2 delta h c0 [m^2/s]
+  PetscReal    hydro[4];  // (1 + e)^(1/gamma) - 1 = e (hydro[0] + e (hydro[1] + e (hydro[2] + e hydro[3]))) + O(e^5)
+  PetscReal    nu;        // kinematic viscosity [m^2/s] of the laminar term (0: off)
+  PetscReal    nu4;       // 4 nu
+  Kernel       kernel;
 } Physics;
 
-// Reads -sph_rho0, -sph_c0, -sph_gamma, -sph_gravity, -sph_alpha, -sph_beta, -sph_xsph.
-// c0 defaults to 10 sqrt(|g| Hmax) (Hmax: the tallest fluid column) when not given.
+// Reads -sph_kernel, -sph_rho0, -sph_c0, -sph_gamma, -sph_gravity, -sph_alpha, -sph_beta,
+// -sph_xsph, -sph_delta_sph, -sph_delta, -sph_nu. c0 defaults to 10 sqrt(|g| Hmax) (Hmax: the tallest fluid column) when not given.
 PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax);
 PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer);
 
@@ -50,6 +63,27 @@ static inline void PhysicsEOS(const Physics *ph, PetscReal rho, PetscReal *p, Pe
   *c                 = ph->c0 * std::sqrt(xg * ph->rho0 / rho);
 }
 
+// The viscous limit of the time step, 0.125 h^2 / nu (Morris et al. 1997); PETSC_MAX_REAL
+// without the laminar viscosity.
+static inline PetscReal PhysicsViscousTimeStep(const Physics *ph)
+{
+  return ph->nu > 0 ? 0.125 * ph->kernel.h * ph->kernel.h / ph->nu : PETSC_MAX_REAL;
+}
+
+// rho_j^H - rho_i^H, the hydrostatic part of rho_j - rho_i (Fourtakas et al. 2019), for
+// dx = x_i - x_j: the density the EOS gives at i's pressure plus the hydrostatic pressure
+// difference rho0 g . (x_j - x_i), minus rho_i. With e = rho0 g . (x_j - x_i) / (B + p_i):
+//   rho_j^H - rho_i^H = rho_i ((1 + e)^(1/gamma) - 1),
+// by its series to e^4 (|e| is about gamma |g| h / c0^2, 1e-3 in practice) or pow() beyond
+// |e| = 0.01. Fourtakas et al. write rho0 ((1 + rho0 g . (x_j - x_i) / B)^(1/gamma) - 1),
+// the same difference taken about p = 0, exact at the free surface only.
+static inline PetscReal PhysicsHydrostaticDensityDifference(const Physics *ph, const PetscReal dx[3], PetscReal rho_i, PetscReal p_i)
+{
+  const PetscReal e = -ph->rho0 * (ph->g[0] * dx[0] + ph->g[1] * dx[1] + ph->g[2] * dx[2]) / (ph->B + p_i);
+  if (std::fabs(e) > 0.01) return rho_i * (std::pow(1.0 + e, 1.0 / ph->gamma) - 1.0);
+  return rho_i * e * (ph->hydro[0] + e * (ph->hydro[1] + e * (ph->hydro[2] + e * ph->hydro[3])));
+}
+
 // What one neighbour j adds to particle i.
 typedef struct {
   PetscReal drho;   // d rho_i / dt
@@ -58,13 +92,14 @@ typedef struct {
   PetscReal mu_max; // max |mu_ij|, for the time step
 } PairSum;
 
-// One pair: dx = x_i - x_j, r = |dx| < 2h, dv = v_i - v_j, i and j's density, pressure,
-// speed of sound; m_j its mass; xsph_on: both are fluid (XSPH smooths fluid only).
+// One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j, i and j's density,
+// pressure, speed of sound; m_j its mass; fluid_pair: both are fluid (XSPH and density
+// diffusion act between fluid particles only).
 static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
                                    PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
-                                   PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool xsph_on, PairSum *s)
+                                   PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
 {
-  const PetscReal F     = KernelF(&ph->kernel, r); // grad_i W = F dx
+  const PetscReal F     = KernelF(&ph->kernel, r); // grad_i W = F dx, and F = (dx . grad_i W)/r^2
   const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
   // Continuity: d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
   s->drho += m_j * vdotr * F;
@@ -80,7 +115,22 @@ static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], Pet
   s->acc[0] += coef * dx[0];
   s->acc[1] += coef * dx[1];
   s->acc[2] += coef * dx[2];
-  if (xsph_on) { // XSPH: v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
+  // Laminar viscosity (Lo & Shao 2002): d v_i/dt += sum_j 4 nu m_j/(rho_i + rho_j) (dx . grad_i W)/r^2 (v_i - v_j)
+  if (ph->nu > 0) {
+    const PetscReal visc = ph->nu4 * m_j / (rho_i + rho_j) * F;
+    s->acc[0] += visc * dv[0];
+    s->acc[1] += visc * dv[1];
+    s->acc[2] += visc * dv[2];
+  }
+  if (fluid_pair) {
+    if (ph->delta_sph != DELTA_SPH_NONE) {
+      // Density diffusion: d rho_i/dt += 2 delta h c0 sum_j ((rho_i - rho_j) + (rho_j^H - rho_i^H)) (dx . grad_i W)/r^2 m_j/rho_j,
+      // the hydrostatic part rho_j^H - rho_i^H only with Fourtakas et al. (F < 0: rho_i moves towards rho_j).
+      PetscReal drho = rho_i - rho_j;
+      if (ph->delta_sph == DELTA_SPH_FOURTAKAS) drho += PhysicsHydrostaticDensityDifference(ph, dx, rho_i, p_i);
+      s->drho += ph->delta_coef * drho * F * m_j / rho_j;
+    }
+    // XSPH: v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
     const PetscReal w = m_j / (0.5 * (rho_i + rho_j)) * KernelW(&ph->kernel, r);
     s->xsph[0] -= w * dv[0];
     s->xsph[1] -= w * dv[1];

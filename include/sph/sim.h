@@ -22,6 +22,7 @@ typedef struct {
   PetscReal hfac, h;       // -sph_hfac: h = hfac dp
   PetscReal skin;          // halo skin [m]: particles may move skin/2 between rebuilds
   PetscReal cfl, dt_fixed; // -sph_cfl, -sph_dt
+  PetscInt  cell_split;    // -sph_cell_split
   Geometry  geo;
   Physics   ph;
   Domain    dom;
