@@ -1,29 +1,36 @@
 #include "sph/domain.h"
 #include "sph/log.h"
+#include <vector>
+
+static PetscErrorCode DomainSetUpLayout(Domain *dom);
 
 const char *const OutsidePolicies[] = {"remove", "error", "OutsidePolicy", "OUTSIDE_", NULL};
 
 PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom)
 {
-  PetscMPIInt     size, rank;
-  PetscInt        n[3], P[3], xs[3], xm[3];
-  const PetscInt *l[3];
-  PetscBool       set = PETSC_FALSE, flg;
+  PetscMPIInt size;
+  PetscInt    n[3];
+  PetscBool   set = PETSC_FALSE, flg;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(PetscMemzero(dom, sizeof(*dom)));
   for (PetscInt d = 0; d < 3; d++) {
     PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "domain is empty along %c: [%g, %g]", (char)('x' + d), (double)lo[d], (double)hi[d]);
     dom->lo[d] = lo[d];
     dom->hi[d] = hi[d];
     n[d]       = PetscMax(1, (PetscInt)std::floor((hi[d] - lo[d]) / cellmin));
   }
-  dom->outside = OUTSIDE_REMOVE;
-  dom->removed = 0;
+  dom->outside      = OUTSIDE_REMOVE;
+  dom->balance      = 1.15;
+  dom->wall_weight  = 0.2;
   PetscOptionsBegin(comm, NULL, "Domain options", NULL);
   PetscCall(PetscOptionsEnum("-sph_outside", "What to do with a particle that leaves the domain: remove (reported) or error", NULL, OutsidePolicies, (PetscEnum)dom->outside, (PetscEnum *)&dom->outside, NULL));
+  PetscCall(PetscOptionsReal("-sph_balance", "Recompute the rank boxes when the load imbalance (max/mean work per rank) exceeds this (0: never)", NULL, dom->balance, &dom->balance, NULL));
+  PetscCall(PetscOptionsReal("-sph_balance_wall_weight", "Work of a fixed wall particle relative to a fluid particle, for load balancing", NULL, dom->wall_weight, &dom->wall_weight, NULL));
   PetscOptionsEnd();
+  PetscCheck(dom->balance == 0 || dom->balance >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance %g must be 0 (off) or at least 1", (double)dom->balance);
+  PetscCheck(dom->wall_weight >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance_wall_weight %g must not be negative", (double)dom->wall_weight);
 
   PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[1], n[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, NULL, NULL, NULL, &dom->da));
   PetscCall(PetscObjectSetName((PetscObject)dom->da, "cells"));
@@ -35,16 +42,34 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
   if (!set && n[0] >= size) PetscCall(DMDASetNumProcs(dom->da, size, 1, 1));
   PetscCall(DMSetFromOptions(dom->da));
   PetscCall(DMSetUp(dom->da));
+  dom->cellmin = cellmin;
+  PetscCall(DomainSetUpLayout(dom));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Reads the decomposition off the DMDA: who owns which cells, and this rank's box.
+static PetscErrorCode DomainSetUpLayout(Domain *dom)
+{
+  MPI_Comm        comm;
+  PetscMPIInt     rank;
+  PetscInt        n[3], P[3], xs[3], xm[3], pc[3];
+  const PetscInt *l[3];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(DMDAGetInfo(dom->da, NULL, &n[0], &n[1], &n[2], &P[0], &P[1], &P[2], NULL, NULL, NULL, NULL, NULL, NULL));
   PetscCall(DMDAGetOwnershipRanges(dom->da, &l[0], &l[1], &l[2]));
   PetscCall(DMDAGetCorners(dom->da, &xs[0], &xs[1], &xs[2], &xm[0], &xm[1], &xm[2]));
-  PetscInt pc[3];
   for (PetscInt d = 0; d < 3; d++) {
-    dom->n[d]    = n[d];
-    dom->P[d]    = (PetscMPIInt)P[d];
-    dom->cell[d] = (hi[d] - lo[d]) / n[d];
+    const PetscReal lo = dom->lo[d], hi = dom->hi[d];
+    dom->n[d]          = n[d];
+    dom->P[d]          = (PetscMPIInt)P[d];
+    dom->cell[d]       = (hi - lo) / n[d];
     // -da_grid_* may have changed the cell count: cells must still hold the kernel support.
-    PetscCheck(dom->cell[d] >= cellmin * (1.0 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE, "cells along %c are %g m wide, less than the kernel support %g m (check -da_grid_%c)", (char)('x' + d), (double)dom->cell[d], (double)cellmin, (char)('x' + d));
+    PetscCheck(dom->cell[d] >= dom->cellmin * (1.0 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE, "cells along %c are %g m wide, less than the kernel support %g m (check -da_grid_%c)", (char)('x' + d), (double)dom->cell[d], (double)dom->cellmin, (char)('x' + d));
+    PetscCall(PetscFree(dom->proc_of[d]));
+    PetscCall(PetscFree(dom->start[d]));
     PetscCall(PetscMalloc1(n[d], &dom->proc_of[d]));
     PetscCall(PetscMalloc1(P[d] + 1, &dom->start[d]));
     dom->start[d][0] = 0;
@@ -54,11 +79,67 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
     }
     dom->own_lo[d] = xs[d];
     dom->own_hi[d] = xs[d] + xm[d];
-    dom->box_lo[d] = lo[d] + xs[d] * dom->cell[d];
-    dom->box_hi[d] = (xs[d] + xm[d] == n[d]) ? hi[d] : lo[d] + (xs[d] + xm[d]) * dom->cell[d];
+    dom->box_lo[d] = lo + xs[d] * dom->cell[d];
+    dom->box_hi[d] = (xs[d] + xm[d] == n[d]) ? hi : lo + (xs[d] + xm[d]) * dom->cell[d];
     pc[d]          = dom->proc_of[d][xs[d]];
   }
   PetscCheck(pc[0] + P[0] * (pc[1] + P[1] * pc[2]) == rank, PETSC_COMM_SELF, PETSC_ERR_PLIB, "DMDA rank order is not x-fastest");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kind[], PetscReal *imbalance)
+{
+  MPI_Comm    comm;
+  PetscMPIInt size;
+  PetscReal   w = 0, wmax, wsum;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  for (PetscInt i = 0; i < n; i++) w += kind[i] == KIND_WALL ? dom->wall_weight : 1.0;
+  PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, comm));
+  PetscCall(MPIU_Allreduce(&w, &wsum, 1, MPIU_REAL, MPI_SUM, comm));
+  *imbalance = wsum > 0 ? wmax * size / wsum : 1.0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], const PetscInt kind[])
+{
+  MPI_Comm comm;
+  PetscInt *l[3] = {NULL, NULL, NULL};
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
+  // Along each split direction, cut the cells where the cumulative work reaches equal shares
+  // (a product of 1D cuts: slabs exactly, boxes approximately).
+  for (PetscInt d = 0; d < 3; d++) {
+    const PetscInt P = dom->P[d], nc = dom->n[d];
+    PetscCall(PetscCalloc1(P, &l[d]));
+    std::vector<PetscReal> h(nc, 0.0);
+    for (PetscInt i = 0; i < n; i++) h[DomainCellIndex(dom, d, x[3 * i + d])] += kind[i] == KIND_WALL ? dom->wall_weight : 1.0;
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, h.data(), (PetscMPIInt)nc, MPIU_REAL, MPI_SUM, comm));
+    PetscReal total = 0, cum = 0;
+    for (PetscInt c = 0; c < nc; c++) total += h[c];
+    PetscInt c = 0;
+    for (PetscInt p = 0; p < P; p++) {
+      const PetscInt first = c;
+      if (p == P - 1) c = nc;
+      else { // at least one cell, and enough left for the ranks after this one
+        do cum += h[c++];
+        while (c < nc - (P - 1 - p) && cum + 0.5 * h[c] < total * (p + 1) / P);
+      }
+      l[d][p] = c - first;
+    }
+  }
+  DM da;
+  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom->n[0], dom->n[1], dom->n[2], dom->P[0], dom->P[1], dom->P[2], 1, 0, l[0], l[1], l[2], &da));
+  PetscCall(DMSetUp(da));
+  PetscCall(PetscObjectSetName((PetscObject)da, "cells"));
+  PetscCall(DMDestroy(&dom->da));
+  dom->da = da;
+  for (PetscInt d = 0; d < 3; d++) PetscCall(PetscFree(l[d]));
+  PetscCall(DomainSetUpLayout(dom));
+  dom->rebalances++;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -1,21 +1,28 @@
 #include "sph/physics.h"
 
+const char *const DeltaSPHTypes[] = {"none", "molteni", "fourtakas", "DeltaSPHType", "DELTA_SPH_", NULL};
+
 PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
 {
-  PetscInt  ng = 3;
-  PetscBool set;
+  PetscInt   ng = 3;
+  PetscBool  set;
+  KernelType ktype = KERNEL_CUBIC;
 
   PetscFunctionBeginUser;
-  ph->rho0     = 1000.0;
-  ph->c0       = 0.0;
-  ph->gamma    = 7.0;
-  ph->g[0]     = 0.0;
-  ph->g[1]     = 0.0;
-  ph->g[2]     = -9.81;
-  ph->alpha    = 0.1;
-  ph->beta     = 0.0;
-  ph->eps_xsph = 0.25;
+  ph->rho0      = 1000.0;
+  ph->c0        = 0.0;
+  ph->gamma     = 7.0;
+  ph->g[0]      = 0.0;
+  ph->g[1]      = 0.0;
+  ph->g[2]      = -9.81;
+  ph->alpha     = 0.1;
+  ph->beta      = 0.0;
+  ph->eps_xsph  = 0.25;
+  ph->delta_sph = DELTA_SPH_NONE;
+  ph->delta     = 0.1;
+  ph->nu        = 0.0;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Physics options", NULL);
+  PetscCall(PetscOptionsEnum("-sph_kernel", "Smoothing kernel: cubic spline or Wendland C2 (support 2h), quintic spline (support 3h; use it with -sph_hfac 1) (default cubic)", NULL, KernelTypes, (PetscEnum)ktype, (PetscEnum *)&ktype, NULL));
   PetscCall(PetscOptionsReal("-sph_rho0", "Reference density [kg/m^3]", NULL, ph->rho0, &ph->rho0, NULL));
   PetscCall(PetscOptionsReal("-sph_c0", "Reference speed of sound [m/s] (default: 10 sqrt(|g| Hmax))", NULL, ph->c0, &ph->c0, &set));
   PetscCall(PetscOptionsReal("-sph_gamma", "Exponent of the Tait equation of state", NULL, ph->gamma, &ph->gamma, NULL));
@@ -23,11 +30,16 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (Monaghan)", NULL, ph->alpha, &ph->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (Monaghan)", NULL, ph->beta, &ph->beta, NULL));
   PetscCall(PetscOptionsReal("-sph_xsph", "XSPH coefficient epsilon (0 disables)", NULL, ph->eps_xsph, &ph->eps_xsph, NULL));
+  PetscCall(PetscOptionsEnum("-sph_delta_sph", "Density diffusion between fluid particles: none, molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019: only the non-hydrostatic part of the density differences) (default none)", NULL, DeltaSPHTypes, (PetscEnum)ph->delta_sph, (PetscEnum *)&ph->delta_sph, NULL));
+  PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion coefficient delta, dimensionless (default 0.1; with -sph_delta_sph molteni or fourtakas)", NULL, ph->delta, &ph->delta, NULL));
+  PetscCall(PetscOptionsReal("-sph_nu", "Kinematic viscosity nu [m^2/s] of the laminar viscous term (Lo & Shao 2002), besides -sph_alpha (default 0: off; water 1e-6)", NULL, ph->nu, &ph->nu, NULL));
   PetscOptionsEnd();
   PetscCheck(ph->rho0 > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rho0 %g must be positive", (double)ph->rho0);
   PetscCheck(ph->gamma > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_gamma %g must be positive", (double)ph->gamma);
   PetscCheck(ph->alpha >= 0 && ph->beta >= 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_alpha %g and -sph_beta %g must not be negative", (double)ph->alpha, (double)ph->beta);
   PetscCheck(ph->eps_xsph >= 0 && ph->eps_xsph <= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_xsph %g must be in [0, 1]", (double)ph->eps_xsph);
+  PetscCheck(ph->delta >= 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must not be negative", (double)ph->delta);
+  PetscCheck(ph->nu >= 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-sph_nu %g must not be negative", (double)ph->nu);
   if (!set) {
     const PetscReal gmag = std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]);
     ph->c0               = 10.0 * std::sqrt(gmag * Hmax);
@@ -35,7 +47,13 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   PetscCheck(ph->c0 > 0, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "speed of sound c0 = %g must be positive: set -sph_c0 (with no gravity it has no default)", (double)ph->c0);
   ph->B    = ph->rho0 * ph->c0 * ph->c0 / ph->gamma;
   ph->eta2 = 0.01 * h * h;
-  PetscCall(KernelSetUp(&ph->kernel, KERNEL_CUBIC, h));
+  PetscCall(KernelSetUp(&ph->kernel, ktype, h));
+  ph->delta_coef = 2.0 * ph->delta * h * ph->c0;
+  ph->nu4        = 4.0 * ph->nu;
+  // Taylor coefficients of (1 + e)^a - 1, a = 1/gamma: a e + a(a-1)/2 e^2 + a(a-1)(a-2)/6 e^3 + ...
+  const PetscReal a = 1.0 / ph->gamma;
+  ph->hydro[0]      = a;
+  for (PetscInt n = 1; n < 4; n++) ph->hydro[n] = ph->hydro[n - 1] * (a - n) / (n + 1);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -44,5 +62,9 @@ PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer)
   PetscFunctionBeginUser;
   PetscCall(PetscViewerASCIIPrintf(viewer, "physics: rho0 %g kg/m^3, c0 %g m/s, gamma %g, B %g Pa, g (%g, %g, %g) m/s^2\n", (double)ph->rho0, (double)ph->c0, (double)ph->gamma, (double)ph->B, (double)ph->g[0], (double)ph->g[1], (double)ph->g[2]));
   PetscCall(PetscViewerASCIIPrintf(viewer, "         artificial viscosity alpha %g beta %g, XSPH eps %g, kernel %s h %g m\n", (double)ph->alpha, (double)ph->beta, (double)ph->eps_xsph, KernelTypes[ph->kernel.type], (double)ph->kernel.h));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "         kernel support %g m, density diffusion %s", (double)ph->kernel.support, DeltaSPHTypes[ph->delta_sph]));
+  if (ph->delta_sph != DELTA_SPH_NONE) PetscCall(PetscViewerASCIIPrintf(viewer, " delta %g", (double)ph->delta));
+  if (ph->nu > 0) PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity nu %g m^2/s (viscous dt limit %g s)\n", (double)ph->nu, (double)PhysicsViscousTimeStep(ph)));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity off\n"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -111,6 +111,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   const PetscInt  layers = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
+  sim->cl_layers = layers;
   PetscCall(CellListCreate(&sim->dom, layers, sim->cell_split, &sim->cl));
   PetscCall(SimRebuild(sim, ri.step, ri.time));
   PetscCall(SimSetUpTS(sim));
@@ -179,6 +180,27 @@ static PetscErrorCode SortParticles(Sim *sim)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// A new decomposition when the work per rank drifted too far apart (swarm fields current).
+static PetscErrorCode SimBalance(Sim *sim)
+{
+  ParticleFields f;
+  PetscReal      imb;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  PetscCall(DomainImbalance(&sim->dom, f.n, f.kind, &imb));
+  const PetscBool rebalance = (PetscBool)(sim->dom.balance > 0 && imb > sim->dom.balance);
+  if (rebalance) PetscCall(DomainBalance(&sim->dom, f.n, f.x, f.kind));
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  if (!rebalance) PetscFunctionReturn(PETSC_SUCCESS);
+  // The rank's cells changed: so does its local cell grid.
+  const PetscInt layers = sim->cl_layers;
+  PetscCall(CellListDestroy(&sim->cl));
+  PetscCall(CellListCreate(&sim->dom, layers, sim->cell_split, &sim->cl));
+  PetscCall(PetscFree(sim->work.active));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
 {
   ParticleFields f;
@@ -187,6 +209,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
 
   PetscFunctionBeginUser;
   PetscCall(SimSyncSwarm(sim));
+  PetscCall(SimBalance(sim));
   PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t));
   PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
   if (n > sim->own_cap) { // grows rarely: when this rank holds more particles than ever before
@@ -226,6 +249,9 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   }
   PetscCall(ParticlesRestoreFields(sim->sw, &f));
   sim->nown = n;
+  PetscReal imb; // as it stands until the next rebuild
+  PetscCall(DomainImbalance(&sim->dom, n, sim->own_kind, &imb));
+  sim->imbalance_max = PetscMax(sim->imbalance_max, imb);
   PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->sw, u));
   PetscCall(VecRestoreArrayWrite(sim->U, &u));
   sim->nrebuild++;
@@ -323,6 +349,7 @@ PetscErrorCode SimRun(Sim *sim)
   getrusage(RUSAGE_SELF, &ru);
   rss = 1024.0 * ru.ru_maxrss;
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
   PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -117,3 +117,4 @@ endforeach()
 # -help lists every option the code reads, and docs/options.md is what -help prints.
 add_test(NAME options_doc COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_options_doc.py $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(options_doc PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+include(${CMAKE_CURRENT_SOURCE_DIR}/physics.cmake)

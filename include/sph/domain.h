@@ -21,6 +21,10 @@ typedef struct {
   PetscReal   box_lo[3], box_hi[3]; // this rank's box [m]
   OutsidePolicy outside;
   PetscInt    removed;       // particles removed because they left the box (global count)
+  PetscReal   cellmin;       // the kernel support: cells are at least this wide
+  PetscReal   balance;       // -sph_balance: imbalance that triggers a new decomposition (0: never)
+  PetscReal   wall_weight;   // -sph_balance_wall_weight: a fixed wall particle's share of work
+  PetscInt    rebalances;    // new decompositions so far
 } Domain;
 
 // Builds the DMDA over [lo, hi] with cells >= cellmin; reads -da_processors_* and -sph_outside.
@@ -47,6 +51,13 @@ static inline PetscMPIInt DomainOwner(const Domain *dom, const PetscReal x[3])
   for (PetscInt d = 0; d < 3; d++) p[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d])];
   return (PetscMPIInt)(p[0] + dom->P[0] * (p[1] + dom->P[1] * p[2]));
 }
+
+// Load imbalance: the largest work of a rank over the mean (fluid and moving particles count 1,
+// fixed walls wall_weight), from the local particles' kinds.
+PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kind[], PetscReal *imbalance);
+// A new decomposition with the same process grid, cut where the work along each axis reaches
+// equal shares (the seed's "dynamic domain sharing"). Particles must be migrated afterwards.
+PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], const PetscInt kind[]);
 
 // Sends every particle to the rank that owns its cell. Particles outside the box are
 // reported (step, time, id, position) and removed or, with -sph_outside error, stop the run.

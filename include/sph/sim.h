@@ -23,6 +23,8 @@ typedef struct {
   PetscReal skin;          // halo skin [m]: particles may move skin/2 between rebuilds
   PetscReal cfl, dt_fixed; // -sph_cfl, -sph_dt
   PetscInt  cell_split;    // -sph_cell_split
+  PetscInt  cl_layers;     // DMDA cell layers of the local cell grid around the rank's own
+  PetscReal imbalance_max; // worst load imbalance seen at a rebuild
   Geometry  geo;
   Physics   ph;
   Domain    dom;

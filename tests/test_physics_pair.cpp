@@ -1,0 +1,339 @@
+// PairInteraction's laminar viscosity and density diffusion (delta-SPH), summed over particle
+// lattices as the RHS sums them (every neighbour j != i within the kernel support), without
+// running the solver:
+//   1. viscosity: a linear velocity field gives no viscous force, a quadratic one nu lap v,
+//      for each kernel, at several h/dp; the pair force conserves momentum;
+//   2. delta-SPH in a hydrostatic column: Fourtakas et al. gives no diffusion, Molteni &
+//      Colagrossi does (at the free surface and the bottom, where the kernel is truncated);
+//   3. delta-SPH of a density bump: it diffuses (the peak falls at the rate delta h c0 lap rho,
+//      sum_i V_i rho_i drho_i < 0), conserves sum_i V_i drho_i, and acts only between fluids.
+#include "sph/physics.h"
+#include <cstring>
+#include <vector>
+
+static PetscInt fails = 0;
+
+static PetscErrorCode Report(PetscBool ok, const char *what)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  %-100s %s\n", what, ok ? "ok" : "FAIL"));
+  fails += !ok;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SetReal(const char *name, PetscReal v)
+{
+  char buf[64];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(buf, sizeof(buf), "%.17g", (double)v));
+  PetscCall(PetscOptionsSetValue(NULL, name, buf));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The physics as sph sets it up, from options.
+static PetscErrorCode SetUpPhysics(Physics *ph, const char *kernel, PetscReal h, const char *delta_sph, PetscReal nu, PetscReal gz, PetscReal c0)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsSetValue(NULL, "-sph_kernel", kernel));
+  PetscCall(PetscOptionsSetValue(NULL, "-sph_delta_sph", delta_sph));
+  PetscCall(SetReal("-sph_nu", nu));
+  PetscCall(SetReal("-sph_c0", c0));
+  PetscCall(SetReal("-sph_alpha", 0)); // the artificial viscosity would add to the viscous force
+  {
+    char buf[96];
+    PetscCall(PetscSNPrintf(buf, sizeof(buf), "0,0,%.17g", (double)gz));
+    PetscCall(PetscOptionsSetValue(NULL, "-sph_gravity", buf));
+  }
+  PetscCall(PhysicsSetFromOptions(ph, h, 1.0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Particles on a lattice n[0] x n[1] x n[2] of spacing dp, site (a, b, c) at o + (a, b, c) dp.
+typedef struct {
+  PetscInt               n[3];
+  PetscReal              dp, o[3];
+  std::vector<PetscReal> x, v, rho, p, c, m;
+} Lattice;
+
+static void LatticeCreate(Lattice *L, const PetscInt n[3], PetscReal dp, const PetscReal o[3])
+{
+  const PetscInt N = n[0] * n[1] * n[2];
+  for (PetscInt d = 0; d < 3; d++) L->n[d] = n[d], L->o[d] = o[d];
+  L->dp = dp;
+  L->x.resize(3 * N);
+  L->v.assign(3 * N, 0.0);
+  L->rho.resize(N);
+  L->p.resize(N);
+  L->c.resize(N);
+  L->m.resize(N);
+  for (PetscInt c = 0; c < n[2]; c++)
+    for (PetscInt b = 0; b < n[1]; b++)
+      for (PetscInt a = 0; a < n[0]; a++) {
+        const PetscInt id = (c * n[1] + b) * n[0] + a;
+        L->x[3 * id]      = o[0] + a * dp;
+        L->x[3 * id + 1]  = o[1] + b * dp;
+        L->x[3 * id + 2]  = o[2] + c * dp;
+      }
+}
+
+// Density, pressure, speed of sound and mass m = rho0 dp^3 of every particle, from rho(x).
+template <class Rho>
+static void LatticeSetDensity(Lattice *L, const Physics *ph, Rho rho)
+{
+  for (size_t i = 0; i < L->rho.size(); i++) {
+    L->rho[i] = rho(&L->x[3 * i]);
+    PhysicsEOS(ph, L->rho[i], &L->p[i], &L->c[i]);
+    L->m[i] = ph->rho0 * L->dp * L->dp * L->dp;
+  }
+}
+
+// The pair sums of particle i over its neighbours, and the sums of the magnitudes of the
+// neighbours' contributions (the scale against which a sum is "zero"). With zero pressure
+// (pressure = false) the momentum sum is the viscous force alone.
+static void SumAt(const Physics *ph, const Lattice *L, PetscInt i, PetscBool fluid, PetscBool pressure, PairSum *s, PetscReal *abs_acc, PetscReal *abs_drho)
+{
+  const PetscInt R = (PetscInt)std::ceil(ph->kernel.support / L->dp);
+  const PetscInt a = i % L->n[0], b = (i / L->n[0]) % L->n[1], c = i / (L->n[0] * L->n[1]);
+  *s               = {0, {0, 0, 0}, {0, 0, 0}, 0};
+  *abs_acc = *abs_drho = 0;
+  for (PetscInt cc = PetscMax(c - R, 0); cc <= PetscMin(c + R, L->n[2] - 1); cc++)
+    for (PetscInt bb = PetscMax(b - R, 0); bb <= PetscMin(b + R, L->n[1] - 1); bb++)
+      for (PetscInt aa = PetscMax(a - R, 0); aa <= PetscMin(a + R, L->n[0] - 1); aa++) {
+        const PetscInt  j     = (cc * L->n[1] + bb) * L->n[0] + aa;
+        const PetscReal dx[3] = {L->x[3 * i] - L->x[3 * j], L->x[3 * i + 1] - L->x[3 * j + 1], L->x[3 * i + 2] - L->x[3 * j + 2]};
+        const PetscReal r2    = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (j == i || r2 >= ph->kernel.support2) continue;
+        const PetscReal dv[3] = {L->v[3 * i] - L->v[3 * j], L->v[3 * i + 1] - L->v[3 * j + 1], L->v[3 * i + 2] - L->v[3 * j + 2]};
+        PairSum         one   = {0, {0, 0, 0}, {0, 0, 0}, 0};
+        const PetscReal pi = pressure ? L->p[i] : 0, pj = pressure ? L->p[j] : 0;
+        PairInteraction(ph, dx, std::sqrt(r2), dv, L->rho[i], L->rho[j], pi, pj, L->c[i], L->c[j], L->m[j], fluid, s);
+        PairInteraction(ph, dx, std::sqrt(r2), dv, L->rho[i], L->rho[j], pi, pj, L->c[i], L->c[j], L->m[j], fluid, &one);
+        *abs_acc += std::sqrt(one.acc[0] * one.acc[0] + one.acc[1] * one.acc[1] + one.acc[2] * one.acc[2]);
+        *abs_drho += std::fabs(one.drho);
+      }
+}
+
+// 1. Laminar viscosity: SPH Laplacian of linear and quadratic velocity fields at the centre of
+// a uniform lattice (full support), for each kernel and h/dp.
+static PetscErrorCode TestViscosity(void)
+{
+  const char *const kernels[] = {"cubic", "wendland", "quintic"};
+  const PetscReal   work[]    = {1.2, 1.2, 1.0}; // each kernel's working h/dp
+  const PetscReal   hdps[]    = {1.0, 1.2, 1.5, 2.0};
+  const PetscReal   dp = 0.01, nu = 1e-3;
+  char              msg[256];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "laminar viscosity (Lo & Shao 2002), nu = %g m^2/s, uniform lattice, dp = %g m, at a site with full support:\n", (double)nu, (double)dp));
+  for (PetscInt ik = 0; ik < 3; ik++)
+    for (PetscReal hdp : hdps) {
+      Physics ph;
+      Lattice L;
+      PetscCall(SetUpPhysics(&ph, kernels[ik], hdp * dp, "none", nu, -9.81, 10.0));
+      const PetscInt  R = (PetscInt)std::ceil(ph.kernel.support / dp) + 1, n[3] = {2 * R + 1, 2 * R + 1, 2 * R + 1};
+      const PetscReal o[3] = {0.1 - R * dp, 0.2 - R * dp, 0.3 - R * dp}; // the centre site at (0.1, 0.2, 0.3) m
+      LatticeCreate(&L, n, dp, o);
+      LatticeSetDensity(&L, &ph, [&](const PetscReal *) { return ph.rho0; });
+      const PetscInt i = (R * n[1] + R) * n[0] + R;
+      PairSum        s;
+      PetscReal      aacc, adrho;
+      // Linear: v = A x, lap v = 0.
+      const PetscReal A[3][3] = {{0.3, -1.1, 2.0}, {0.7, 0.2, -0.4}, {-1.3, 0.9, 0.5}};
+      for (size_t j = 0; j < L.rho.size(); j++)
+        for (PetscInt d = 0; d < 3; d++) L.v[3 * j + d] = A[d][0] * L.x[3 * j] + A[d][1] * L.x[3 * j + 1] + A[d][2] * L.x[3 * j + 2];
+      SumAt(&ph, &L, i, PETSC_TRUE, PETSC_FALSE, &s, &aacc, &adrho);
+      const PetscReal lin = std::sqrt(s.acc[0] * s.acc[0] + s.acc[1] * s.acc[1] + s.acc[2] * s.acc[2]) / aacc;
+      // Quadratic: v = (z^2, x^2 + y^2, x y), nu lap v = nu (2, 4, 0).
+      for (size_t j = 0; j < L.rho.size(); j++) {
+        const PetscReal *x = &L.x[3 * j];
+        L.v[3 * j]         = x[2] * x[2];
+        L.v[3 * j + 1]     = x[0] * x[0] + x[1] * x[1];
+        L.v[3 * j + 2]     = x[0] * x[1];
+      }
+      SumAt(&ph, &L, i, PETSC_TRUE, PETSC_FALSE, &s, &aacc, &adrho);
+      const PetscReal ex = s.acc[0] / (2 * nu) - 1, ey = s.acc[1] / (4 * nu) - 1, ez = std::fabs(s.acc[2]) / aacc;
+      // Required: linear exact (1e-10 of the sum of the pair terms' magnitudes); quadratic within
+      // 2% at h = 1.2 and 1.5 dp and at the kernel's working h/dp, within 1% at h = 2 dp and for
+      // the quintic spline at its working h = 1 dp; lap(x y) = 0 exact.
+      PetscReal tol = -1;
+      if (hdp == 2.0 || (ik == 2 && hdp == work[ik])) tol = 0.01;
+      else if (hdp == 1.2 || hdp == 1.5 || hdp == work[ik]) tol = 0.02;
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s h = %.1f dp: linear v: |a|/sum|a_ij| = %.1e; quadratic v: lap(z^2) %+.3f%%, lap(x^2+y^2) %+.3f%%, lap(xy) %.1e%s", kernels[ik], (double)hdp,
+                              (double)lin, (double)(100 * ex), (double)(100 * ey), (double)ez, tol > 0 ? "" : " [not checked]"));
+      if (tol > 0) PetscCall(Report((PetscBool)(lin < 1e-10 && std::fabs(ex) < tol && std::fabs(ey) < tol && ez < 1e-10), msg));
+      else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  %s\n", msg));
+    }
+  // Momentum: the viscous forces of a pair with different densities and masses are opposite.
+  {
+    Physics         ph;
+    const PetscReal dx[3] = {0.004, -0.007, 0.003}, dxm[3] = {-dx[0], -dx[1], -dx[2]}, dv[3] = {0.1, 0.3, -0.2}, dvm[3] = {-dv[0], -dv[1], -dv[2]};
+    const PetscReal rho_i = 1003, rho_j = 995, m_i = 1.1e-3, m_j = 0.9e-3, r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+    PairSum         si = {0, {0, 0, 0}, {0, 0, 0}, 0}, sj = si;
+    PetscCall(SetUpPhysics(&ph, "cubic", 0.012, "none", nu, -9.81, 10.0));
+    PairInteraction(&ph, dx, r, dv, rho_i, rho_j, 0, 0, 10, 10, m_j, PETSC_TRUE, &si);
+    PairInteraction(&ph, dxm, r, dvm, rho_j, rho_i, 0, 0, 10, 10, m_i, PETSC_TRUE, &sj);
+    PetscReal err = 0, mag = 0;
+    for (PetscInt d = 0; d < 3; d++) {
+      err = PetscMax(err, std::fabs(m_i * si.acc[d] + m_j * sj.acc[d]));
+      mag = PetscMax(mag, std::fabs(m_i * si.acc[d]));
+    }
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "viscous pair forces opposite (rho_i != rho_j, m_i != m_j): |m_i a_i + m_j a_j| / |m_i a_i| = %.1e", (double)(err / mag)));
+    PetscCall(Report((PetscBool)(err / mag < 1e-14 && mag > 0), msg));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// 2. delta-SPH in a hydrostatic fluid column without walls (only fluid-fluid pairs diffuse).
+static PetscErrorCode TestHydrostatic(void)
+{
+  const char *const kernels[] = {"cubic", "wendland", "quintic"};
+  const PetscReal   work[]    = {1.2, 1.2, 1.0};
+  const PetscReal   dp = 0.01, g = 9.81;
+  const PetscInt    n[3] = {10, 10, 20};
+  const PetscReal   H = n[2] * dp, c0 = 10 * std::sqrt(g * H), o[3] = {0.5 * dp, 0.5 * dp, 0.5 * dp};
+  char              msg[320];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "delta-SPH, delta = 0.1, in a hydrostatic column %" PetscInt_FMT " x %" PetscInt_FMT " x %" PetscInt_FMT " dp (H = %g m, c0 = 10 sqrt(g H) = %.3f m/s), rho = rho_EOS(rho0 g (H - z)), v = 0;\n"
+                                          "  drho/dt in units of delta rho0 g / c0 (the rate of Molteni's drift; rho varies by %.2f kg/m^3 per dp):\n",
+                        n[0], n[1], n[2], (double)H, (double)c0, (double)(1000 * g * dp / (c0 * c0))));
+  for (PetscInt ik = 0; ik < 3; ik++) {
+    Physics   phm, phf;
+    Lattice   L;
+    PetscReal maxm = 0, maxm_in = 0, maxf = 0, maxlit = 0;
+    PetscCall(SetUpPhysics(&phm, kernels[ik], work[ik] * dp, "molteni", 0, -g, c0));
+    PetscCall(SetUpPhysics(&phf, kernels[ik], work[ik] * dp, "fourtakas", 0, -g, c0));
+    LatticeCreate(&L, n, dp, o);
+    LatticeSetDensity(&L, &phm, [&](const PetscReal *x) { return PhysicsDensity(&phm, phm.rho0 * g * (H - x[2])); });
+    const PetscInt  R     = (PetscInt)std::ceil(phm.kernel.support / dp);
+    const PetscReal scale = phm.delta * phm.rho0 * g / c0;
+    for (size_t i = 0; i < L.rho.size(); i++) {
+      PairSum   s;
+      PetscReal aacc, adrho;
+      SumAt(&phm, &L, (PetscInt)i, PETSC_TRUE, PETSC_TRUE, &s, &aacc, &adrho);
+      const PetscInt a = i % n[0], b = (i / n[0]) % n[1], c = i / (n[0] * n[1]);
+      maxm = PetscMax(maxm, std::fabs(s.drho));
+      if (a >= R && a < n[0] - R && b >= R && b < n[1] - R && c >= R && c < n[2] - R) maxm_in = PetscMax(maxm_in, std::fabs(s.drho));
+      SumAt(&phf, &L, (PetscInt)i, PETSC_TRUE, PETSC_TRUE, &s, &aacc, &adrho);
+      maxf = PetscMax(maxf, std::fabs(s.drho));
+      // For comparison, Fourtakas et al.'s formula as published, the hydrostatic density
+      // difference taken about p = 0: rho0 ((1 + rho0 g . (x_j - x_i) / B)^(1/gamma) - 1).
+      PetscReal lit = 0;
+      for (size_t j = 0; j < L.rho.size(); j++) {
+        const PetscReal dx[3] = {L.x[3 * i] - L.x[3 * j], L.x[3 * i + 1] - L.x[3 * j + 1], L.x[3 * i + 2] - L.x[3 * j + 2]};
+        const PetscReal r2    = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+        if (j == i || r2 >= phf.kernel.support2) continue;
+        const PetscReal rhoH = phf.rho0 * (std::pow(1 + phf.rho0 * phf.g[2] * (-dx[2]) / phf.B, 1 / phf.gamma) - 1);
+        lit += phf.delta_coef * (L.rho[i] - L.rho[j] + rhoH) * KernelF(&phf.kernel, std::sqrt(r2)) * L.m[j] / L.rho[j];
+      }
+      maxlit = PetscMax(maxlit, std::fabs(lit));
+    }
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s h = %.1f dp: molteni max |drho/dt| %.3e (interior %.1e), fourtakas %.1e (published p = 0 form: %.1e)", kernels[ik], (double)work[ik], (double)(maxm / scale),
+                            (double)(maxm_in / scale), (double)(maxf / scale), (double)(maxlit / scale)));
+    PetscCall(Report((PetscBool)(maxf < 1e-9 * maxm && maxm > 0.1 * scale), msg));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// 3. delta-SPH of a Gaussian density bump rho0 A exp(-|x|^2 / (2 s^2)) on a lattice, added to a
+// uniform density rho0 (no gravity) or to the hydrostatic density rho^H(z) of gravity -gz
+// (the lattice's top at z = (half + 1/2) dp). Returns drho/dt of every particle.
+static const PetscReal bump_dp = 0.01, bump_A = 0.01, bump_s = 5 * bump_dp, bump_c0 = 20;
+static const PetscInt  bump_half = 15;
+
+static PetscErrorCode BumpRates(const char *kernel, const char *type, PetscReal hdp, PetscReal gz, PetscBool fluid, Physics *ph, Lattice *L, std::vector<PetscReal> &rhoH, std::vector<PetscReal> &D)
+{
+  const PetscInt  n[3] = {2 * bump_half + 1, 2 * bump_half + 1, 2 * bump_half + 1};
+  const PetscReal o[3] = {-bump_half * bump_dp, -bump_half * bump_dp, -bump_half * bump_dp}, ztop = (bump_half + 0.5) * bump_dp;
+
+  PetscFunctionBeginUser;
+  PetscCall(SetUpPhysics(ph, kernel, hdp * bump_dp, type, 0, gz, bump_c0));
+  LatticeCreate(L, n, bump_dp, o);
+  auto hydro = [&](const PetscReal *x) { return PhysicsDensity(ph, -ph->rho0 * gz * (ztop - x[2])); };
+  LatticeSetDensity(L, ph, [&](const PetscReal *x) { return hydro(x) + ph->rho0 * bump_A * std::exp(-(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / (2 * bump_s * bump_s)); });
+  rhoH.resize(L->rho.size());
+  D.resize(L->rho.size());
+  for (size_t i = 0; i < L->rho.size(); i++) {
+    PairSum   sum;
+    PetscReal aacc, adrho;
+    SumAt(ph, L, (PetscInt)i, fluid, PETSC_TRUE, &sum, &aacc, &adrho);
+    D[i]    = sum.drho;
+    rhoH[i] = hydro(&L->x[3 * i]);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TestBump(void)
+{
+  const PetscInt n = 2 * bump_half + 1, centre = (bump_half * n + bump_half) * n + bump_half;
+  char           msg[320];
+  struct {
+    const char *kernel, *type;
+    PetscReal   hdp, gz;
+  } cases[] = {
+    {"cubic", "molteni", 1.2, 0},     {"wendland", "molteni", 1.2, 0}, {"quintic", "molteni", 1.0, 0},
+    {"cubic", "fourtakas", 1.2, 0},   // no gravity: the same as Molteni
+    {"cubic", "fourtakas", 1.2, -9.81}, {"quintic", "fourtakas", 1.0, -9.81}, // on a hydrostatic background: as Molteni on the bump alone
+  };
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "delta-SPH, delta = 0.1, of a density bump rho0 %g exp(-|x|^2/(2 s^2)), s = %.0f dp, on a %" PetscInt_FMT "^3 lattice, m = rho0 dp^3, v = 0, c0 = %.0f m/s,\n"
+                                          "  added to rho0 (g = 0) or to the hydrostatic density (g = -9.81 m/s^2, the lattice's top the free surface):\n",
+                        (double)bump_A, (double)(bump_s / bump_dp), n, (double)bump_c0));
+  for (const auto &cs : cases) {
+    Physics                ph;
+    Lattice                L;
+    std::vector<PetscReal> rhoH, D;
+    PetscCall(BumpRates(cs.kernel, cs.type, cs.hdp, cs.gz, PETSC_TRUE, &ph, &L, rhoH, D));
+    PetscReal mass = 0, amass = 0, l2 = 0;
+    for (size_t i = 0; i < D.size(); i++) {
+      const PetscReal V = L.m[i] / L.rho[i];
+      mass += V * D[i];
+      amass += V * std::fabs(D[i]);
+      l2 += V * (L.rho[i] - rhoH[i]) * D[i]; // d/dt of sum V (rho - rho^H)^2 / 2, rho^H fixed
+    }
+    // The peak falls at delta h c0 lap rho, lap rho(0) = -3 rho0 A / s^2, to within 6%: the SPH
+    // Laplacian of the bump is 2% low in the continuum (it smooths over h; -> 0 as s/h grows), 2%
+    // on the lattice at h = 1.2 dp (see the viscosity's), and V_j = m/rho_j is 1% smaller at the peak.
+    const PetscReal expect = ph.delta * ph.kernel.h * bump_c0 * (-3 * ph.rho0 * bump_A / (bump_s * bump_s)), ratio = D[centre] / expect;
+    if (cs.gz == 0) {
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s h = %.1f dp, %-9s g = 0: drho/dt at the peak / (delta h c0 lap rho) = %.4f; sum V drho / sum V |drho| = %+.1e; sum V rho drho < 0: %s", cs.kernel, (double)cs.hdp, cs.type, (double)ratio,
+                              (double)(mass / amass), l2 < 0 ? "yes" : "no"));
+      PetscCall(Report((PetscBool)(std::fabs(mass) < 1e-13 * amass && l2 < 0 && std::fabs(ratio - 1) < 0.06), msg));
+    } else { // against Molteni on the bump alone, without gravity
+      Physics                ph0;
+      Lattice                L0;
+      std::vector<PetscReal> rhoH0, D0;
+      PetscCall(BumpRates(cs.kernel, "molteni", cs.hdp, 0, PETSC_TRUE, &ph0, &L0, rhoH0, D0));
+      PetscReal dmax = 0, d0max = 0;
+      for (size_t i = 0; i < D.size(); i++) {
+        dmax  = PetscMax(dmax, std::fabs(D[i] - D0[i]));
+        d0max = PetscMax(d0max, std::fabs(D0[i]));
+      }
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s h = %.1f dp, %-9s g = %.2f: max |drho/dt - molteni's of the bump alone| / max |molteni's| = %.1e; sum V drho / sum V |drho| = %+.1e; sum V (rho - rho^H) drho < 0: %s",
+                              cs.kernel, (double)cs.hdp, cs.type, (double)cs.gz, (double)(dmax / d0max), (double)(mass / amass), l2 < 0 ? "yes" : "no"));
+      PetscCall(Report((PetscBool)(dmax < 0.02 * d0max && std::fabs(mass) < 1e-3 * amass && l2 < 0), msg));
+    }
+    // Between a fluid and a wall particle (fluid = false) there is no diffusion: with v = 0, drho = 0.
+    if (cs.gz == 0 && !std::strcmp(cs.kernel, "cubic")) {
+      PairSum   sum;
+      PetscReal aacc, adrho;
+      SumAt(&ph, &L, centre, PETSC_FALSE, PETSC_TRUE, &sum, &aacc, &adrho);
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s %-9s: no diffusion in pairs that are not both fluid (drho/dt = %g)", cs.kernel, cs.type, (double)sum.drho));
+      PetscCall(Report((PetscBool)(sum.drho == 0), msg));
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(TestViscosity());
+  PetscCall(TestHydrostatic());
+  PetscCall(TestBump());
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", fails ? "FAILED" : "all pair-physics checks passed"));
+  PetscCall(PetscFinalize());
+  return fails ? 1 : 0;
+}
