@@ -287,6 +287,26 @@ PetscErrorCode OutputRestore(Output *out, PetscInt count, PetscReal next, const 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode OutputClean(MPI_Comm comm, const Output *out)
+{
+  PetscMPIInt rank;
+  PetscInt    removed = 0;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    std::error_code ec;
+    for (const auto &e : std::filesystem::directory_iterator(out->dir, ec)) {
+      const std::string f = e.path().filename().string();
+      const bool        ours = (f.rfind("particles_", 0) == 0 || f.rfind("checkpoint_", 0) == 0) && (f.size() > 3 && (f.compare(f.size() - 3, 3, ".h5") == 0 || f.compare(f.size() - 7, 7, ".h5.tmp") == 0));
+      if (ours && std::filesystem::remove(e.path(), ec)) removed++;
+    }
+  }
+  PetscCallMPI(MPI_Bcast(&removed, 1, MPIU_INT, 0, comm));
+  if (removed) PetscCall(PetscPrintf(comm, "removed %" PetscInt_FMT " snapshot and checkpoint files of an earlier run from %s\n", removed, out->dir));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode OutputDestroy(Output *out)
 {
   PetscFunctionBeginUser;

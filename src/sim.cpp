@@ -317,6 +317,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   // A checkpoint holds the state before the step's outputs: a restart does them again, as the
   // run it continues did, so snapshots and probes go on without gaps or duplicates.
+  if (!restart) PetscCall(OutputClean(sim->comm, &sim->out));
   PetscCall(ProbesOpen(&sim->probes, sim->comm, restart ? step : -1));
   PetscCall(SimObserve(sim, step, t, PETSC_FALSE));
   while (t < t_end * (1 - 1e-12) && step < max_steps) {

@@ -27,4 +27,7 @@ PetscErrorCode OutputWriteState(Output *out, DM sw, PetscViewer viewer);
 PetscErrorCode OutputReadState(DM sw, PetscViewer viewer);
 // After a restart: the snapshots already written, and the next output time.
 PetscErrorCode OutputRestore(Output *out, PetscInt count, PetscReal next, const PetscReal times[], const PetscInt npoints[]);
+// A fresh run (not a restart) removes the snapshots and checkpoints an earlier run left in the
+// folder, so they are not mistaken for its own (nor picked by -sph_restart latest).
+PetscErrorCode OutputClean(MPI_Comm comm, const Output *out);
 PetscErrorCode OutputDestroy(Output *out);
