@@ -144,5 +144,6 @@ PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt)
   const PetscReal dt_f  = glob[0] > 0 ? std::sqrt(h / glob[0]) : PETSC_MAX_REAL;
   const PetscReal dt_cv = h / (glob[1] + glob[2]);
   *dt                   = sim->cfl * PetscMin(dt_f, dt_cv);
+  *dt                   = PetscMin(*dt, PhysicsViscousTimeStep(&sim->ph)); // viscous limit 0.125 h^2/nu (Morris et al. 1997), not scaled by the CFL number
   PetscFunctionReturn(PETSC_SUCCESS);
 }

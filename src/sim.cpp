@@ -66,8 +66,8 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
-  PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = 2h + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by 2h, and by its height above)", NULL, dom, &nd, &dom_set));
+  PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = kernel support + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by the kernel support, and by its height above)", NULL, dom, &nd, &dom_set));
   PetscOptionsEnd();
   PetscCheck(sim->hfac >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hfac %g must be at least 1", (double)sim->hfac);
   PetscCheck(sim->cfl > 0 && sim->cfl <= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)sim->cfl);
@@ -81,7 +81,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->skin = skin * sim->h;
   PetscCall(PhysicsSetFromOptions(&sim->ph, sim->h, sim->geo.Hmax));
   if (!dom_set) {
-    const PetscReal *b = sim->geo.bbox, pad = 2 * sim->h;
+    const PetscReal *b = sim->geo.bbox, pad = sim->ph.kernel.support;
     for (PetscInt d = 0; d < 3; d++) {
       dom[d]     = b[d] - pad;
       dom[d + 3] = b[d + 3] + pad;
