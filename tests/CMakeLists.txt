@@ -36,7 +36,7 @@ sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -te
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
 
 # The dam break at CI resolution against Martin & Moyce (1952) and Koshizuka & Oka (1996).
-sph_mpi_test(dambreak_run 2 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/dam_break_ci.opts -sph_output_dir dambreak_ci)
+sph_mpi_test(dambreak_run 3 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/dam_break_ci.opts -sph_output_dir dambreak_ci)
 set_tests_properties(dambreak_run PROPERTIES FIXTURES_SETUP dambreak)
 add_test(NAME dambreak_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_ci/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_ci/front.png)
 set_tests_properties(dambreak_front PROPERTIES FIXTURES_REQUIRED dambreak)
@@ -104,8 +104,13 @@ sph_mpi_test(motion_stirrer_np1 1 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph
 sph_mpi_test(motion_stirrer_np3 3 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph_output_dir motion_np3)
 
 # No leak: the CI dam break, and a tank sloshed by a piston for three periods, on 1 and 3 ranks.
-add_test(NAME leak_dambreak COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_ci --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
-set_tests_properties(leak_dambreak PROPERTIES FIXTURES_REQUIRED dambreak)
+add_test(NAME leak_dambreak_np3 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_ci --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
+set_tests_properties(leak_dambreak_np3 PROPERTIES FIXTURES_REQUIRED dambreak)
+# The built-in default case is the same dam break: run it on one rank.
+sph_mpi_test(dambreak_default_np1 1 $<TARGET_FILE:sph> -sph_output_interval 0 -sph_output_dir dambreak_default)
+set_tests_properties(dambreak_default_np1 PROPERTIES FIXTURES_SETUP dambreak_default)
+add_test(NAME leak_dambreak_np1 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_default --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
+set_tests_properties(leak_dambreak_np1 PROPERTIES FIXTURES_REQUIRED dambreak_default)
 set(SLOSH -options_file ${PROJECT_SOURCE_DIR}/cases/piston_slosh.opts -sph_output_interval 0.25)
 foreach(np 1 3)
   sph_mpi_test(slosh_run_np${np} ${np} $<TARGET_FILE:sph> ${SLOSH} -sph_output_dir slosh_np${np})
