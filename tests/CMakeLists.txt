@@ -123,3 +123,8 @@ endforeach()
 add_test(NAME options_doc COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_options_doc.py $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
 set_tests_properties(options_doc PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 include(${CMAKE_CURRENT_SOURCE_DIR}/physics.cmake)
+
+# The progress line of a 15-20 s run: interval, throughput and ETA parsed and checked.
+add_test(NAME progress_line COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py --
+  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> -sph_output_interval -1 -sph_checkpoint_final false -sph_output_dir progress_output ${SPH_OPTS})
+set_tests_properties(progress_line PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
