@@ -16,11 +16,12 @@ p = subprocess.run(cmd + ["-sph_monitor", "2"], stdout=subprocess.PIPE, stderr=s
 line = re.compile(r"^step (\d+)  t = (\S+) / (\S+) s \((\S+)%\)  dt = (\S+) s  (\d+) particles  (\S+) particle-steps/s  elapsed (\S+) s  ETA (\S+) s$", re.M)
 rows = [tuple(float(v) for v in m.groups()) for m in line.finditer(p.stdout)]
 done = re.search(r"^done: .* in ([\d.]+) s wall, .* ([\d.e+]+) particle-steps/s", p.stdout, re.M)
-failed = []
+failed, checked = [], []
 
 
 def check(ok, what):
     print(f"{what}  {'ok' if ok else 'FAIL'}")
+    checked.append(what)
     if not ok:
         failed.append(what)
 
@@ -37,5 +38,5 @@ if done:
     late = [r for r in rows if r[3] >= 25]
     errs = [abs(r[7] + r[8] - wall) / wall for r in late]
     check(bool(late) and max(errs) < 0.3, f"elapsed + ETA vs the real {wall:.1f} s: worst {100 * max(errs, default=1):.0f}% over {len(late)} lines")
-print(f"{5 - len(failed)} passed, {len(failed)} failed")
+print(f"{len(checked) - len(failed)} passed, {len(failed)} failed")
 sys.exit(1 if failed else 0)
