@@ -25,7 +25,7 @@ Each check prints "ok" or "FAIL"; the exit status is 1 if any failed.
 ParaView's Debian build renders through X only (no EGL, no OSMesa). With no
 DISPLAY the script starts its own Xvfb (Debian package xvfb) on a free display
 and stops it at the end, so `pvbatch tests/paraview_check.py ...` works
-headless as it is; set PARAVIEW_CHECK_NO_XVFB=1 to skip that. numpy is used
+headless as it is; set SPH_NO_XVFB=1 to skip that. numpy is used
 when pvbatch's Python has it, and pure Python otherwise. Exit status 2 on a
 usage error. The script leaves with os._exit: a plain sys.exit() from pvbatch
 with a render view alive ends in an X error and a wrong status.
@@ -34,10 +34,10 @@ with a render view alive ends in an X error and a wrong status.
 import argparse
 import math
 import os
-import select
-import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
+import pvdisplay  # noqa: E402
 import time
 
 T0 = time.time()
@@ -81,61 +81,15 @@ def parse_args(argv):
     return a
 
 
-def needs_x():
-    """True if this VTK renders through an X window (no EGL or OSMesa)."""
+def start_display(width, height):
+    """A private Xvfb when there is no display (tools/pvdisplay.py), or None."""
     try:
-        import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (registers the factory)
-        from vtkmodules.vtkRenderingCore import vtkRenderWindow
-        return vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow"
-    except Exception:
-        return False
-
-
-def _die_with_parent():
-    """In the Xvfb child: get SIGTERM when pvbatch ends, even by a crash."""
-    try:
-        import ctypes
-        import signal
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except Exception:
-        pass
-
-
-def start_xvfb(width, height):
-    """Without a DISPLAY, start a private Xvfb if ParaView needs X; returns it or None."""
-    if os.environ.get("DISPLAY") or os.environ.get("PARAVIEW_CHECK_NO_XVFB") == "1":
+        proc = pvdisplay.start_xvfb(width, height)
+    except RuntimeError as e:
+        print(f"note: {e}; the render check will fail", flush=True)
         return None
-    if not needs_x():
-        return None
-    xvfb = shutil.which("Xvfb")
-    if not xvfb:
-        print("note: no DISPLAY, this ParaView renders through X and Xvfb is missing "
-              "(apt-get install xvfb): the render check will fail", flush=True)
-        return None
-    rfd, wfd = os.pipe()
-    proc = subprocess.Popen(
-        [xvfb, "-displayfd", str(wfd), "-screen", "0", f"{max(width, 1280)}x{max(height, 1024)}x24",
-         "-nolisten", "tcp"],
-        pass_fds=(wfd,), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL, preexec_fn=_die_with_parent)
-    os.close(wfd)
-    num = b""
-    deadline = time.time() + 20
-    while not num.endswith(b"\n") and time.time() < deadline:
-        ready, _, _ = select.select([rfd], [], [], max(deadline - time.time(), 0))
-        if not ready:
-            break
-        chunk = os.read(rfd, 32)
-        if not chunk:
-            break
-        num += chunk
-    os.close(rfd)
-    if not num.strip().isdigit():
-        proc.kill()
-        print("note: Xvfb did not start; the render check will fail", flush=True)
-        return None
-    os.environ["DISPLAY"] = ":" + num.decode().strip()
-    print(f"note: no DISPLAY; started Xvfb on {os.environ['DISPLAY']}", flush=True)
+    if proc is not None:
+        print(f"note: no DISPLAY; started Xvfb on {os.environ['DISPLAY']}", flush=True)
     return proc
 
 
@@ -217,7 +171,7 @@ def main(argv):
     if not check(os.path.isfile(args.xdmf), f"{args.xdmf} exists"):
         return 1
     global XVFB
-    XVFB = start_xvfb(*IMAGE_SIZE)
+    XVFB = start_display(*IMAGE_SIZE)
 
     from paraview import servermanager
     from paraview.simple import (XDMFReader, ForceTime, GetActiveViewOrCreate, Show,
@@ -388,12 +342,7 @@ if __name__ == "__main__":
         traceback.print_exc()
         print("FAIL: the check script raised", flush=True)
         rc = 1
-    if XVFB is not None:
-        XVFB.terminate()
-        try:
-            XVFB.wait(timeout=5)
-        except Exception:
-            XVFB.kill()
+    pvdisplay.stop_xvfb(XVFB)
     # sys.exit() from pvbatch with a render view alive ends in an X error (GLXBadContext) and
     # exit status 1 or an abort, whatever the status asked for: leave without the teardown.
     sys.stdout.flush()

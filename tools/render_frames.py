@@ -28,16 +28,18 @@ VTK's FFMPEG writer, else ffmpeg. The PNG frames are kept either way.
 The file is opened with ParaView's "XDMF Reader" (the Xdmf3 readers give no
 cells for the solver's Polyvertex topology). Debian's ParaView renders through
 X only: with no DISPLAY the script starts its own Xvfb (package xvfb) and stops
-it at the end; set RENDER_FRAMES_NO_XVFB=1 to skip that.
+it at the end; set SPH_NO_XVFB=1 to skip that.
 """
 
 import argparse
 import math
 import os
-import select
 import shutil
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pvdisplay  # noqa: E402
 import time
 
 FIELDS = {  # name -> (title on the colour bar, vector?)
@@ -121,57 +123,12 @@ def parse_args(argv):
 
 # --- a display for ParaView builds that render through X -----------------------------------
 
-def _needs_x():
-    try:
-        import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (registers the factory)
-        from vtkmodules.vtkRenderingCore import vtkRenderWindow
-        return vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow"
-    except Exception:
-        return False
-
-
-def _die_with_parent():
-    try:
-        import ctypes
-        import signal
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except Exception:
-        pass
-
-
 def start_xvfb(width, height):
-    """Without a DISPLAY, start a private Xvfb if ParaView needs X; returns it or None."""
-    if os.environ.get("DISPLAY") or os.environ.get("RENDER_FRAMES_NO_XVFB") == "1":
-        return None
-    if not _needs_x():
-        return None
-    xvfb = shutil.which("Xvfb")
-    if not xvfb:
-        sys.exit("render_frames: no DISPLAY, and this ParaView renders through X: install "
-                 "Xvfb (apt-get install xvfb) or run under a display")
-    rfd, wfd = os.pipe()
-    proc = subprocess.Popen(
-        [xvfb, "-displayfd", str(wfd), "-screen", "0",
-         f"{max(width, 1280)}x{max(height, 1024)}x24", "-nolisten", "tcp"],
-        pass_fds=(wfd,), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL, preexec_fn=_die_with_parent)
-    os.close(wfd)
-    num = b""
-    deadline = time.time() + 20
-    while not num.endswith(b"\n") and time.time() < deadline:
-        ready, _, _ = select.select([rfd], [], [], max(deadline - time.time(), 0))
-        if not ready:
-            break
-        chunk = os.read(rfd, 32)
-        if not chunk:
-            break
-        num += chunk
-    os.close(rfd)
-    if not num.strip().isdigit():
-        proc.kill()
-        sys.exit("render_frames: Xvfb did not start")
-    os.environ["DISPLAY"] = ":" + num.decode().strip()
-    return proc
+    """A private Xvfb when there is no display (tools/pvdisplay.py), or None."""
+    try:
+        return pvdisplay.start_xvfb(width, height)
+    except RuntimeError as e:
+        sys.exit(f"render_frames: {e}")
 
 
 # --- animation -----------------------------------------------------------------------------
@@ -459,12 +416,7 @@ if __name__ == "__main__":
         import traceback
         traceback.print_exc()
         rc = 1
-    if XVFB is not None:
-        XVFB.terminate()
-        try:
-            XVFB.wait(timeout=5)
-        except Exception:
-            XVFB.kill()
+    pvdisplay.stop_xvfb(XVFB)
     # sys.exit() from pvbatch with a render view alive ends in an X error (GLXBadContext) and
     # exit status 1 or an abort, whatever the status asked for: leave without the teardown.
     sys.stdout.flush()
