@@ -174,21 +174,15 @@ def main(argv):
     XVFB = start_display(*IMAGE_SIZE)
 
     from paraview import servermanager
-    from paraview.simple import (XDMFReader, ForceTime, GetActiveViewOrCreate, Show,
+    from paraview.simple import (ForceTime, GetActiveViewOrCreate, Show,
                                  ColorBy, GetColorTransferFunction, GetScalarBar,
                                  Render, SaveScreenshot, GetParaViewVersion)
     print(f"note: ParaView {GetParaViewVersion()}, "
           f"numpy {'available' if np is not None else 'not available'}, "
           f"startup {time.time() - T0:.1f} s", flush=True)
 
-    reader = XDMFReader(FileNames=[os.path.abspath(args.xdmf)])
-    reader.UpdatePipelineInformation()
+    reader, ts = pvdisplay.open_series(args.xdmf)
 
-    # Time steps.
-    ts = reader.TimestepValues
-    if ts is None:
-        ts = []
-    ts = [float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts]
     check(len(ts) == args.steps, f"{len(ts)} time steps (expected {args.steps})")
     check(all(b > a for a, b in zip(ts, ts[1:])), "times strictly increasing")
     check(bool(ts) and abs(ts[0]) < 1e-12, f"first time is 0 (got {ts[0] if ts else 'none'})")

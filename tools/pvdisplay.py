@@ -72,3 +72,15 @@ def stop_xvfb(proc):
         proc.wait(timeout=5)
     except Exception:
         proc.kill()
+
+
+def open_series(path):
+    """ParaView's legacy XDMF reader on sph's particles.xdmf (the Xdmf3 readers make no cells
+    from a Polyvertex topology), and its time values as a list of floats."""
+    from paraview.simple import XDMFReader
+    reader = XDMFReader(FileNames=[os.path.abspath(path)])
+    reader.UpdatePipelineInformation()
+    ts = reader.TimestepValues
+    if ts is None:
+        ts = []
+    return reader, ([float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts])

@@ -222,16 +222,11 @@ def main(argv):
     global XVFB
     XVFB = start_xvfb(*args.size)
 
-    from paraview.simple import (XDMFReader, Threshold, Clip, Text, GetActiveViewOrCreate,
+    from paraview.simple import (Threshold, Clip, Text, GetActiveViewOrCreate,
                                  Show, ColorBy, GetColorTransferFunction, GetScalarBar,
                                  Render, SaveScreenshot)
 
-    reader = XDMFReader(FileNames=[os.path.abspath(args.xdmf)])
-    reader.UpdatePipelineInformation()
-    ts = reader.TimestepValues
-    if ts is None:
-        ts = []
-    ts = [float(ts)] if isinstance(ts, (int, float)) else [float(t) for t in ts]
+    reader, ts = pvdisplay.open_series(args.xdmf)
     if not ts:  # a file without time values: one frame
         ts = [0.0]
     if args.times is None:
