@@ -110,7 +110,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       if (kindi == KIND_FLUID) {
         for (PetscInt d = 0; d < 3; d++) {
           fi[d]     = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d];
-          fi[3 + d] = sum.acc[d] + ph->g[d];
+          fi[3 + d] = sum.acc[d] + BodyForceComponent(ph, &sim->bf, &cl->xs[3 * s], d);
         }
         amax = PetscMax(amax, std::sqrt(fi[3] * fi[3] + fi[4] * fi[4] + fi[5] * fi[5]));
       } else if (kindi == KIND_MOVING) { // between steps the stages follow the law's rates

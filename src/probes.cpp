@@ -1,5 +1,6 @@
 #include "sph/probes.h"
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -7,64 +8,302 @@
 #include "sph/halo.h"
 #include "sph/log.h"
 
+const char *const HeightMethods[] = {"kernel", "particle", "HeightMethod", "HEIGHT_", NULL};
+
+// Column name of a gauge: prefix and its coordinates, e.g. h_0.5_0.03 (no commas).
+static std::string GaugeName(const char *prefix, const PetscReal *x, PetscInt dim)
+{
+  std::string s = prefix;
+  char        buf[64];
+  for (PetscInt d = 0; d < dim; d++) {
+    std::snprintf(buf, sizeof(buf), "_%g", (double)x[d]);
+    s += buf;
+  }
+  return s;
+}
+
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const char *dir, Probes *pr)
 {
+  PetscInt  nh = 2 * PROBES_MAX_GAUGES, np = 3 * PROBES_MAX_GAUGES, nl = 2;
+  PetscBool seth, setp, setl;
+
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(pr, sizeof(*pr)));
-  pr->front    = (PetscBool)(geo->nwall > 0);
-  pr->wall_x   = geo->fluid_bbox[0];
-  pr->floor_z  = geo->fluid_bbox[2];
-  pr->band     = 3 * geo->dp;
-  pr->half_dp  = 0.5 * geo->dp;
-  pr->interval = 1e-3;
+  pr->front         = (PetscBool)(geo->nwall > 0);
+  pr->wall_x        = geo->fluid_bbox[0];
+  pr->floor_z       = geo->fluid_bbox[2];
+  pr->band          = 3 * geo->dp;
+  pr->half_dp       = 0.5 * geo->dp;
+  pr->interval      = 1e-3;
+  pr->height_method = HEIGHT_KERNEL;
+  pr->height_radius = geo->dp;
   PetscOptionsBegin(comm, NULL, "Probe options", NULL);
   PetscCall(PetscOptionsBool("-sph_front", "Write the surge front to <output dir>/front.csv (default: on when there are walls)", NULL, pr->front, &pr->front, NULL));
   PetscCall(PetscOptionsReal("-sph_front_wall", "x of the wall the front is measured from [m] (default: the fluid's xmin)", NULL, pr->wall_x, &pr->wall_x, NULL));
   PetscCall(PetscOptionsReal("-sph_front_floor", "z of the floor [m] (default: the fluid's zmin)", NULL, pr->floor_z, &pr->floor_z, NULL));
   PetscCall(PetscOptionsReal("-sph_front_band", "Fluid below floor + band counts for the front [m] (default: 3 dp)", NULL, pr->band, &pr->band, NULL));
   PetscCall(PetscOptionsReal("-sph_probe_interval", "Time between probe samples [s]", NULL, pr->interval, &pr->interval, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_gauge_height", "Free-surface height gauges x1,y1,x2,y2,... [m], written to <output dir>/gauge_height.csv (default: none)", NULL, pr->height_xy, &nh, &seth));
+  PetscCall(PetscOptionsEnum("-sph_gauge_height_method", "Surface height: kernel (where the kernel-interpolated fluid fraction on the vertical crosses 1/2) or particle (highest fluid particle within -sph_gauge_radius, + dp/2)", NULL, HeightMethods, (PetscEnum)pr->height_method, (PetscEnum *)&pr->height_method, NULL));
+  PetscCall(PetscOptionsReal("-sph_gauge_radius", "Horizontal radius of the particle height gauge [m] (default: dp)", NULL, pr->height_radius, &pr->height_radius, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_gauge_pressure", "Pressure gauges x1,y1,z1,x2,y2,z2,... [m], kernel (Shepard) interpolated from the fluid, written to <output dir>/gauge_pressure.csv (default: none)", NULL, pr->pressure_xyz, &np, &setp));
+  PetscCall(PetscOptionsBool("-sph_energy", "Write the fluid's energies, centre of mass and angular momentum to <output dir>/energy.csv", NULL, pr->energy, &pr->energy, NULL));
+  PetscCall(PetscOptionsRealArray("-sph_energy_lz_axis", "x,y of the vertical axis of the angular momentum Lz in energy.csv [m] (default 0,0)", NULL, pr->lz_axis, &nl, &setl));
   PetscOptionsEnd();
+  PetscCheck(!seth || nh % 2 == 0, comm, PETSC_ERR_ARG_WRONG, "-sph_gauge_height takes x,y pairs (at most %d), got %" PetscInt_FMT " values", PROBES_MAX_GAUGES, nh);
+  PetscCheck(!setp || np % 3 == 0, comm, PETSC_ERR_ARG_WRONG, "-sph_gauge_pressure takes x,y,z triples (at most %d), got %" PetscInt_FMT " values", PROBES_MAX_GAUGES, np);
+  PetscCheck(!setl || nl == 2, comm, PETSC_ERR_ARG_WRONG, "-sph_energy_lz_axis takes 2 values x,y, got %" PetscInt_FMT, nl);
+  PetscCheck(pr->height_radius > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_gauge_radius %g must be positive", (double)pr->height_radius);
+  pr->nheight   = seth ? nh / 2 : 0;
+  pr->npressure = setp ? np / 3 : 0;
   PetscCall(PetscSNPrintf(pr->file, sizeof(pr->file), "%s/front.csv", dir));
+  PetscCall(PetscSNPrintf(pr->f_height.file, sizeof(pr->f_height.file), "%s/gauge_height.csv", dir));
+  PetscCall(PetscSNPrintf(pr->f_pressure.file, sizeof(pr->f_pressure.file), "%s/gauge_pressure.csv", dir));
+  PetscCall(PetscSNPrintf(pr->f_energy.file, sizeof(pr->f_energy.file), "%s/energy.csv", dir));
+  if (pr->nheight && pr->height_method == HEIGHT_KERNEL) {
+    // The vertical from the bottom of every particle to the top of the default domain (the
+    // particles' box and as much again above it), sampled every dp/10.
+    const PetscReal zlo = geo->bbox[2], zhi = geo->bbox[5] + (geo->bbox[5] - geo->bbox[2]);
+    pr->dz              = 0.1 * geo->dp;
+    pr->zlo             = zlo;
+    pr->nz              = (PetscInt)std::ceil((zhi - zlo) / pr->dz) + 1;
+    PetscCall(PetscMalloc2(2 * pr->nheight * pr->nz, &pr->column, 2 * pr->nheight * pr->nz, &pr->column_sum));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
+// Opens one CSV on rank 0 with its header; a restart (restart_step >= 0) keeps the rows of the
+// earlier run before that step (a killed run may have written more) and appends.
+static PetscErrorCode ProbeFileOpen(MPI_Comm comm, const char file[], const std::string &header, PetscInt restart_step, FILE **fp)
 {
   PetscMPIInt rank;
   int         err = 0;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (pr->front && rank == 0) {
-    // A restart keeps the rows before its step (a killed run may have written more) and appends.
-    std::string kept = "step,time,front\n", line;
+  if (rank == 0) {
+    std::string kept = header + "\n", line;
     if (restart_step >= 0) {
-      std::ifstream in(pr->file);
+      std::ifstream in(file);
       std::getline(in, line);
       while (std::getline(in, line))
         if (std::atoll(line.c_str()) < restart_step) kept += line + "\n";
     }
-    pr->fp = std::fopen(pr->file, "w");
-    if (!pr->fp || std::fputs(kept.c_str(), pr->fp) < 0 || std::fflush(pr->fp)) err = errno;
+    *fp = std::fopen(file, "w");
+    if (!*fp || std::fputs(kept.c_str(), *fp) < 0 || std::fflush(*fp)) err = errno;
   }
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "cannot write %s: %s", pr->file, std::strerror(err));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "cannot write %s: %s", file, std::strerror(err));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode ProbesSample(Probes *pr, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], PetscInt step, PetscReal t, PetscBool force)
+PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
 {
   PetscFunctionBeginUser;
-  if (!pr->front || (!force && t < pr->next - 1e-12)) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscLogEventBegin(SPH_Probes, 0, 0, 0, 0));
+  if (pr->front) PetscCall(ProbeFileOpen(comm, pr->file, "step,time,front", restart_step, &pr->fp));
+  if (pr->nheight) {
+    std::string h = "step,time";
+    for (PetscInt g = 0; g < pr->nheight; g++) h += "," + GaugeName("h", &pr->height_xy[2 * g], 2);
+    PetscCall(ProbeFileOpen(comm, pr->f_height.file, h, restart_step, &pr->f_height.fp));
+    PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " surface-height gauge(s) (%s method) -> %s\n", pr->nheight, HeightMethods[pr->height_method], pr->f_height.file));
+  }
+  if (pr->npressure) {
+    std::string h = "step,time";
+    for (PetscInt g = 0; g < pr->npressure; g++) h += "," + GaugeName("p", &pr->pressure_xyz[3 * g], 3);
+    PetscCall(ProbeFileOpen(comm, pr->f_pressure.file, h, restart_step, &pr->f_pressure.fp));
+    PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " pressure gauge(s) -> %s\n", pr->npressure, pr->f_pressure.file));
+  }
+  if (pr->energy) {
+    PetscCall(ProbeFileOpen(comm, pr->f_energy.file, "step,time,fluid_particles,fluid_mass,kinetic,potential,internal,total,vmax,com_x,com_y,com_z,Lz", restart_step, &pr->f_energy.fp));
+    PetscCall(PetscPrintf(comm, "probes: energies -> %s\n", pr->f_energy.file));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Writes one row "step,time,v1,v2,..." (rank 0: fp is NULL elsewhere).
+static PetscErrorCode ProbeFileRow(FILE *fp, PetscInt step, PetscReal t, PetscInt nv, const PetscReal v[])
+{
+  PetscFunctionBeginUser;
+  if (!fp) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscFPrintf(PETSC_COMM_SELF, fp, "%" PetscInt_FMT ",%.10g", step, (double)t));
+  for (PetscInt k = 0; k < nv; k++) PetscCall(PetscFPrintf(PETSC_COMM_SELF, fp, ",%.10g", (double)v[k]));
+  PetscCall(PetscFPrintf(PETSC_COMM_SELF, fp, "\n"));
+  if (fflush(fp)) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write a probe file");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SampleFront(Probes *pr, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[])
+{
   PetscReal xmax = PETSC_MIN_REAL, gmax;
+
+  PetscFunctionBeginUser;
   for (PetscInt i = 0; i < n; i++)
     if (kind[i] == KIND_FLUID && u[STATE_DOF * i + 2] < pr->floor_z + pr->band) xmax = PetscMax(xmax, u[STATE_DOF * i]);
   PetscCall(MPIU_Allreduce(&xmax, &gmax, 1, MPIU_REAL, MPI_MAX, comm));
   pr->last_front = gmax + pr->half_dp - pr->wall_x;
-  if (pr->fp) {
-    PetscCall(PetscFPrintf(PETSC_COMM_SELF, pr->fp, "%" PetscInt_FMT ",%.10g,%.10g\n", step, (double)t, (double)pr->last_front));
-    if (fflush(pr->fp)) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot write the front probe file");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+{
+  const Kernel   *k  = &ph->kernel;
+  const PetscInt  ng = pr->nheight;
+
+  PetscFunctionBeginUser;
+  if (pr->height_method == HEIGHT_PARTICLE) {
+    PetscReal loc[PROBES_MAX_GAUGES], glob[PROBES_MAX_GAUGES];
+    const PetscReal r2 = pr->height_radius * pr->height_radius;
+    for (PetscInt g = 0; g < ng; g++) loc[g] = PETSC_MIN_REAL;
+    for (PetscInt i = 0; i < n; i++) {
+      if (kind[i] != KIND_FLUID) continue;
+      const PetscReal *x = &u[STATE_DOF * i];
+      for (PetscInt g = 0; g < ng; g++) {
+        const PetscReal ex = x[0] - pr->height_xy[2 * g], ey = x[1] - pr->height_xy[2 * g + 1];
+        if (ex * ex + ey * ey < r2) loc[g] = PetscMax(loc[g], x[2]);
+      }
+    }
+    PetscCall(MPIU_Allreduce(loc, glob, ng, MPIU_REAL, MPI_MAX, comm));
+    for (PetscInt g = 0; g < ng; g++) pr->last_height[g] = glob[g] > 0.5 * PETSC_MIN_REAL ? glob[g] + pr->half_dp : NAN;
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  // Kernel method: on each gauge's vertical, the kernel sums phi_f(z) = sum_j m_j/rho_j W over the
+  // fluid particles j and phi_w(z) over the wall particles, from this rank's particles, then
+  // summed over the ranks. The fluid fraction of the space that is not wall, phi_f / (1 - phi_w),
+  // is 1 in the water also next to a side wall, and falls to 0 across the free surface.
+  const PetscInt nz = pr->nz;
+  PetscCall(PetscArrayzero(pr->column, 2 * ng * nz));
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *x = &u[STATE_DOF * i];
+    const PetscReal  V = m[i] / u[STATE_DOF * i + 6];
+    for (PetscInt g = 0; g < ng; g++) {
+      const PetscReal ex = x[0] - pr->height_xy[2 * g], ey = x[1] - pr->height_xy[2 * g + 1], e2 = ex * ex + ey * ey;
+      if (e2 >= k->support2) continue;
+      const PetscReal half = std::sqrt(k->support2 - e2); // the samples within the support
+      const PetscInt  k0   = PetscMax(0, (PetscInt)std::ceil((x[2] - half - pr->zlo) / pr->dz));
+      const PetscInt  k1   = PetscMin(nz - 1, (PetscInt)std::floor((x[2] + half - pr->zlo) / pr->dz));
+      PetscReal      *col  = &pr->column[(2 * g + (kind[i] == KIND_FLUID ? 0 : 1)) * nz];
+      for (PetscInt kz = k0; kz <= k1; kz++) {
+        const PetscReal ez = pr->zlo + kz * pr->dz - x[2];
+        col[kz] += V * KernelW(k, std::sqrt(e2 + ez * ez));
+      }
+    }
+  }
+  PetscCall(MPIU_Allreduce(pr->column, pr->column_sum, 2 * ng * nz, MPIU_REAL, MPIU_SUM, comm));
+  for (PetscInt g = 0; g < ng; g++) {
+    const PetscReal *cf = &pr->column_sum[2 * g * nz], *cw = cf + nz;
+    PetscReal        h = NAN, above = 0; // fraction at the sample above (0: air above the domain)
+    for (PetscInt kz = nz - 1; kz >= 0; kz--) {
+      const PetscReal room = 1.0 - cw[kz];
+      if (room < 0.1) { // inside a wall: no surface below it is seen from above
+        above = 0;
+        continue;
+      }
+      const PetscReal frac = cf[kz] / room;
+      if (frac >= 0.5) { // the highest sample in the water: the surface is between it and the one above
+        h = pr->zlo + kz * pr->dz;
+        if (kz < nz - 1) h += pr->dz * (frac - 0.5) / (frac - above);
+        break;
+      }
+      above = frac;
+    }
+    pr->last_height[g] = h;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode SamplePressure(Probes *pr, MPI_Comm comm, const Physics *ph, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+{
+  const Kernel  *k  = &ph->kernel;
+  const PetscInt ng = pr->npressure;
+  PetscReal      loc[2 * PROBES_MAX_GAUGES] = {0}, glob[2 * PROBES_MAX_GAUGES]; // numerator, denominator
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0; i < n; i++) {
+    if (kind[i] != KIND_FLUID) continue;
+    const PetscReal *x = &u[STATE_DOF * i];
+    PetscBool        have_p = PETSC_FALSE;
+    PetscReal        p = 0, V = 0;
+    for (PetscInt g = 0; g < ng; g++) {
+      const PetscReal *y  = &pr->pressure_xyz[3 * g];
+      const PetscReal  e2 = (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
+      if (e2 >= k->support2) continue;
+      if (!have_p) {
+        p      = PhysicsPressure(ph, u[STATE_DOF * i + 6]);
+        V      = m[i] / u[STATE_DOF * i + 6];
+        have_p = PETSC_TRUE;
+      }
+      const PetscReal w = V * KernelW(k, std::sqrt(e2));
+      loc[2 * g] += w * p;
+      loc[2 * g + 1] += w;
+    }
+  }
+  PetscCall(MPIU_Allreduce(loc, glob, 2 * ng, MPIU_REAL, MPIU_SUM, comm));
+  for (PetscInt g = 0; g < ng; g++) pr->last_pressure[g] = glob[2 * g + 1] > 0 ? glob[2 * g] / glob[2 * g + 1] : NAN;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Elastic energy per unit mass of the Tait EOS, e = int_rho0^rho p/rho'^2 drho' [J/kg].
+static inline PetscReal InternalEnergy(const Physics *ph, PetscReal rho)
+{
+  const PetscReal r = rho / ph->rho0, rg = PhysicsDensityRatioPow(ph, rho); // r^gamma
+  return ph->B / ph->rho0 * ((rg / r - 1.0) / (ph->gamma - 1.0) + 1.0 / r - 1.0);
+}
+
+static PetscErrorCode SampleEnergy(Probes *pr, MPI_Comm comm, const Physics *ph, const BodyForceParams *bf, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+{
+  // Sums: fluid count, mass, kinetic, potential, internal, m x, m y, m z, Lz; and the max speed.
+  PetscReal loc[9] = {0}, glob[9], vmax = 0, gvmax;
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *x = &u[STATE_DOF * i], *v = &u[STATE_DOF * i + 3];
+    loc[4] += m[i] * InternalEnergy(ph, u[STATE_DOF * i + 6]);
+    if (kind[i] != KIND_FLUID) continue;
+    const PetscReal v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    loc[0] += 1;
+    loc[1] += m[i];
+    loc[2] += 0.5 * m[i] * v2;
+    loc[3] += m[i] * BodyForcePotential(ph, bf, x);
+    for (PetscInt d = 0; d < 3; d++) loc[5 + d] += m[i] * x[d];
+    loc[8] += m[i] * ((x[0] - pr->lz_axis[0]) * v[1] - (x[1] - pr->lz_axis[1]) * v[0]);
+    vmax = PetscMax(vmax, v2);
+  }
+  PetscCall(MPIU_Allreduce(loc, glob, 9, MPIU_REAL, MPIU_SUM, comm));
+  PetscCall(MPIU_Allreduce(&vmax, &gvmax, 1, MPIU_REAL, MPI_MAX, comm));
+  PetscReal *e = pr->last_energy;
+  e[0]         = glob[0];                     // fluid particles
+  e[1]         = glob[1];                     // fluid mass
+  e[2]         = glob[2];                     // kinetic
+  e[3]         = glob[3];                     // potential
+  e[4]         = glob[4];                     // internal
+  e[5]         = glob[2] + glob[3] + glob[4]; // total
+  e[6]         = std::sqrt(gvmax);
+  for (PetscInt d = 0; d < 3; d++) e[7 + d] = glob[1] > 0 ? glob[5 + d] / glob[1] : NAN;
+  e[10] = glob[8];
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode ProbesSample(Probes *pr, MPI_Comm comm, const Physics *ph, const BodyForceParams *bf, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[], PetscInt step, PetscReal t, PetscBool force)
+{
+  PetscFunctionBeginUser;
+  const PetscBool any = (PetscBool)(pr->front || pr->nheight || pr->npressure || pr->energy);
+  if (!any || (!force && t < pr->next - 1e-12)) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscLogEventBegin(SPH_Probes, 0, 0, 0, 0));
+  if (pr->front) {
+    PetscCall(SampleFront(pr, comm, n, u, kind));
+    PetscCall(ProbeFileRow(pr->fp, step, t, 1, &pr->last_front));
+  }
+  if (pr->nheight) {
+    PetscCall(SampleHeight(pr, comm, ph, n, u, m, kind));
+    PetscCall(ProbeFileRow(pr->f_height.fp, step, t, pr->nheight, pr->last_height));
+  }
+  if (pr->npressure) {
+    PetscCall(SamplePressure(pr, comm, ph, n, u, m, kind));
+    PetscCall(ProbeFileRow(pr->f_pressure.fp, step, t, pr->npressure, pr->last_pressure));
+  }
+  if (pr->energy) {
+    PetscCall(SampleEnergy(pr, comm, ph, bf, n, u, m, kind));
+    PetscCall(ProbeFileRow(pr->f_energy.fp, step, t, 11, pr->last_energy));
   }
   while (pr->next <= t + 1e-12) pr->next += pr->interval > 0 ? pr->interval : PETSC_MAX_REAL;
   PetscCall(PetscLogEventEnd(SPH_Probes, 0, 0, 0, 0));
@@ -76,5 +315,11 @@ PetscErrorCode ProbesDestroy(Probes *pr)
   PetscFunctionBeginUser;
   if (pr->fp) std::fclose(pr->fp);
   pr->fp = NULL;
+  ProbeFile *files[] = {&pr->f_height, &pr->f_pressure, &pr->f_energy};
+  for (ProbeFile *f : files) {
+    if (f->fp) std::fclose(f->fp);
+    f->fp = NULL;
+  }
+  PetscCall(PetscFree2(pr->column, pr->column_sum));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

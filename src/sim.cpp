@@ -101,6 +101,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   PetscCall(PetscMemzero(sim, sizeof(*sim)));
   sim->comm = comm;
   PetscCall(SimReadOptions(sim));
+  PetscCall(BodyForceSetFromOptions(comm, &sim->ph, &sim->bf));
   PetscCall(OutputSetFromOptions(comm, &sim->out));
   PetscCall(CheckpointSetFromOptions(comm, sim->out.dir, &sim->ck));
   const PetscBool restart = (PetscBool)(sim->ck.restart[0] != 0);
@@ -281,7 +282,7 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
 
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(sim->U, &u));
-  PetscCall(ProbesSample(&sim->probes, sim->comm, sim->nown, u, sim->own_kind, step, t, last));
+  PetscCall(ProbesSample(&sim->probes, sim->comm, &sim->ph, &sim->bf, sim->nown, u, sim->own_m, sim->own_kind, step, t, last));
   PetscCall(VecRestoreArrayRead(sim->U, &u));
   if (sim->out.interval >= 0 && (last || t >= sim->out.next - 1e-12)) {
     PetscCall(SimSyncSwarm(sim));

@@ -1,7 +1,53 @@
 #pragma once
-// Measurements written to CSV as the run goes. For now: the surge front of a dam break,
-// the largest x of fluid within a band above the floor, measured from the wall.
+// Measurements written to CSV files in the output folder as the run goes, every
+// -sph_probe_interval, by rank 0 (values reduced over the ranks):
+//
+//   front.csv         step,time,front: the surge front of a dam break, the largest x of fluid
+//                     within a band above the floor, measured from the wall, + dp/2 (-sph_front)
+//   gauge_height.csv  step,time,h_X_Y,...: free-surface height at each (X, Y) of
+//                     -sph_gauge_height, by one of two methods (-sph_gauge_height_method):
+//                       kernel   (default) the highest z on the vertical through (X, Y) where the
+//                                kernel-interpolated fluid fraction crosses 1/2, sampled every
+//                                dp/10 and interpolated linearly. The fraction is
+//                                phi_f / (1 - phi_w), phi_f = sum_j m_j/rho_j W(x - x_j) over the
+//                                fluid particles j and phi_w the same over the wall particles:
+//                                1 in the water also next to a side wall, 0 in the air. On a
+//                                flat lattice the crossing is the top particles' centres + dp/2.
+//                                NaN where no water reaches 1/2.
+//                       particle the highest fluid particle within -sph_gauge_radius of the
+//                                vertical, + dp/2 (NaN if there is none)
+//   gauge_pressure.csv step,time,p_X_Y_Z,...: pressure at each point of -sph_gauge_pressure,
+//                     Shepard-interpolated from the fluid particles:
+//                       p = sum_j m_j/rho_j p_j W / sum_j m_j/rho_j W   (NaN if no fluid in reach)
+//   energy.csv        step,time,fluid_particles,fluid_mass,kinetic,potential,internal,total,
+//                     vmax,com_x,com_y,com_z,Lz (-sph_energy):
+//                       kinetic   sum_fluid m v^2/2 [J]
+//                       potential sum_fluid m phi(x) [J], phi the potential of the body force
+//                                 (bodyforce.h): -g.x for uniform gravity, 0 at x = 0
+//                       internal  sum over fluid and wall particles of m e(rho) [J], the elastic
+//                                 energy of the Tait equation of state,
+//                                 e = B/rho0 ((r^(gamma-1) - 1)/(gamma-1) + 1/r - 1), r = rho/rho0
+//                                 (zero at rho0; with it the SPH equations without viscosity
+//                                 and XSPH conserve total = kinetic + potential + internal)
+//                       vmax      the largest fluid speed [m/s]
+//                       com_*     the fluid's centre of mass [m]
+//                       Lz        the fluid's angular momentum about the vertical axis through
+//                                 -sph_energy_lz_axis [kg m^2/s]
+// Each kernel sum covers particles of several ranks: each rank adds up its owned fluid
+// particles' contributions and the sums are reduced, which is exact.
 #include "sph/geometry.h"
+#include "sph/bodyforce.h"
+
+#define PROBES_MAX_GAUGES 64
+
+typedef enum { HEIGHT_KERNEL = 0, HEIGHT_PARTICLE = 1 } HeightMethod;
+extern const char *const HeightMethods[];
+
+// One CSV file of the probes (rank 0 holds it open).
+typedef struct {
+  char  file[PETSC_MAX_PATH_LEN];
+  FILE *fp;
+} ProbeFile;
 
 typedef struct {
   PetscBool front;      // -sph_front
@@ -14,12 +60,30 @@ typedef struct {
   PetscReal last_front; // last value written [m]
   char      file[PETSC_MAX_PATH_LEN]; // <output dir>/front.csv
   FILE     *fp;         // rank 0 only, open from ProbesOpen on
+
+  PetscInt     nheight;                          // surface-height gauges
+  PetscReal    height_xy[2 * PROBES_MAX_GAUGES]; // -sph_gauge_height x1,y1,x2,y2,... [m]
+  HeightMethod height_method;                    // -sph_gauge_height_method
+  PetscReal    height_radius;                    // -sph_gauge_radius [m] (particle method)
+  PetscReal    zlo, dz;                          // kernel method: samples zlo + k dz, k < nz
+  PetscInt     nz;
+  PetscReal   *column, *column_sum;              // 2 nheight nz kernel sums, fluid and wall (local, reduced)
+  PetscReal    last_height[PROBES_MAX_GAUGES];   // last values written [m]
+  PetscInt     npressure;                        // pressure gauges
+  PetscReal    pressure_xyz[3 * PROBES_MAX_GAUGES]; // -sph_gauge_pressure x1,y1,z1,... [m]
+  PetscReal    last_pressure[PROBES_MAX_GAUGES]; // last values written [Pa]
+  PetscBool    energy;                           // -sph_energy
+  PetscReal    lz_axis[2];                       // -sph_energy_lz_axis x,y [m]
+  PetscReal    last_energy[11];                  // last energy row after step,time
+  ProbeFile    f_height, f_pressure, f_energy;
 } Probes;
 
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const char *dir, Probes *pr);
-// Opens the CSV when the run starts (not before: bad input must not touch an earlier run's
+// Opens the CSVs when the run starts (not before: bad input must not touch an earlier run's
 // files); restart_step >= 0 keeps the rows before that step.
 PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step);
-// Samples the probes if their time has come. u: owned state (STATE_DOF per particle), kind.
-PetscErrorCode ProbesSample(Probes *pr, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], PetscInt step, PetscReal t, PetscBool force);
+// Samples the probes if their time has come (or force). ph: the physics (kernel, EOS);
+// bf: the body force (NULL: uniform gravity only), for the potential energy; u: the owned
+// state (STATE_DOF per particle), m: the owned particles' masses, kind: their kinds.
+PetscErrorCode ProbesSample(Probes *pr, MPI_Comm comm, const Physics *ph, const BodyForceParams *bf, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[], PetscInt step, PetscReal t, PetscBool force);
 PetscErrorCode ProbesDestroy(Probes *pr);

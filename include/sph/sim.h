@@ -27,6 +27,7 @@ typedef struct {
   PetscReal imbalance_max; // worst load imbalance seen at a rebuild
   Geometry  geo;
   Physics   ph;
+  BodyForceParams bf;      // central gravity (bodyforce.h), besides ph.g
   Domain    dom;
   DM        sw;
   Halo      halo;

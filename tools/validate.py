@@ -1,0 +1,596 @@
+#!/usr/bin/env python3
+"""Checks a run of one of the validation cases against theory or experiment, and plots it.
+
+    validate.py energy       DIR [--floor 0] [--max-growth 0.01]                 (crashed cube)
+    validate.py still-water  DIR --depth H [--c0 C] [--settle T]                 (tank at rest)
+    validate.py central      DIR --dp DP --G G --rmin R [--center x,y,z]          (central gravity)
+    validate.py alpha        DIR:ALPHA DIR:ALPHA ... --a A --T T                 (dam-break alpha sweep)
+    validate.py waves        DIR --depth H --period T --stroke S --window t1,t2  (piston wave maker)
+    validate.py mixing       DIR --omega W --ramp R --axis x,y                   (stirred tank)
+
+DIR is a run's output folder (-sph_output_dir): the checks read its probe CSVs (energy.csv,
+gauge_pressure.csv, gauge_height.csv, front.csv) and snapshots (particles_*.h5). Every check
+prints the measured number, the reference it is compared with (a formula or an experiment,
+never an earlier run) and the tolerance, then "ok", "FAIL" or, for a criterion named in
+--report-only, "MISS (reported, not asserted)". --plot FILE.png draws the comparison
+(matplotlib, headless). docs/validation.md gives the formulas and the measured numbers.
+
+Exit status: 0 when every asserted criterion holds, 1 when one fails, 2 on an error (missing or
+unreadable output).
+"""
+import argparse
+import glob
+import math
+import os
+import sys
+
+try:
+    import numpy as np
+except ImportError:  # a pyenv python3 first in PATH may lack numpy: use Debian's once
+    _alt = "/usr/bin/python3"
+    if os.environ.get("SPH_VALIDATE_REEXEC") != "1" and os.path.exists(_alt) and os.path.realpath(sys.executable) != os.path.realpath(_alt):
+        os.environ["SPH_VALIDATE_REEXEC"] = "1"
+        os.execv(_alt, [_alt, os.path.abspath(__file__)] + sys.argv[1:])
+    sys.exit("validate.py needs numpy (tools/install-deps, or apt-get install python3-numpy)")
+
+G_EARTH = 9.81
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class InputError(Exception):
+    pass
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading the output
+
+
+def read_csv(path):
+    """(header names, 2D array) of a probe CSV; rows of a repeated step (a restart) keep the last."""
+    if not os.path.exists(path):
+        raise InputError(f"{path} not found (is the probe on in the case?)")
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
+    if data.size == 0 or data.shape[1] != len(names):
+        raise InputError(f"{path}: no rows, or rows that do not match the header")
+    _, last = np.unique(data[::-1, 0], return_index=True)  # last row of each step
+    data = data[::-1][last]
+    return names, data[np.argsort(data[:, 0])]
+
+
+def column(names, data, name):
+    if name not in names:
+        raise InputError(f"no column {name} (columns: {', '.join(names)})")
+    return data[:, names.index(name)]
+
+
+def snapshots(d):
+    """[(time, dict of datasets)] of the snapshots of folder d, in time order (needs h5py)."""
+    import h5py
+
+    out = []
+    for f in sorted(glob.glob(os.path.join(d, "particles_*.h5"))):
+        with h5py.File(f, "r") as h:
+            out.append((float(np.ravel(h.attrs["time"])[0]), {k: h[k][()] for k in ("position", "velocity", "mass", "kind", "id")}))
+    if not out:
+        raise InputError(f"no snapshots particles_*.h5 in {d}")
+    return sorted(out, key=lambda s: s[0])
+
+
+def floats(s, n=None, what="value"):
+    v = [float(x) for x in s.split(",")]
+    if n is not None and len(v) != n:
+        raise InputError(f"{what} takes {n} comma-separated numbers, got {s}")
+    return v
+
+
+# ---------------------------------------------------------------------------------------------
+# Reporting
+
+
+class Report:
+    def __init__(self, report_only):
+        self.report_only = set(report_only)
+        self.failed, self.missed = [], []
+
+    def check(self, key, ok, text):
+        if ok:
+            verdict = "ok"
+        elif key in self.report_only:
+            verdict = "MISS (reported, not asserted)"
+            self.missed.append(key)
+        else:
+            verdict = "FAIL"
+            self.failed.append(key)
+        print(f"  [{key}] {text}  {verdict}")
+
+    def info(self, text):
+        print(f"  {text}")
+
+    def finish(self, name):
+        extra = f"; missed (not asserted): {', '.join(self.missed)}" if self.missed else ""
+        if self.failed:
+            print(f"{name}: FAIL ({', '.join(self.failed)}){extra}")
+            return 1
+        print(f"{name}: ok{extra}")
+        return 0
+
+
+def pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save(fig, path):
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    print(f"  plot: {path}")
+
+
+# ---------------------------------------------------------------------------------------------
+# Crashed cube: energy
+
+
+def cmd_energy(a, rep):
+    names, d = read_csv(os.path.join(a.dir, "energy.csv"))
+    t, E = column(names, d, "time"), column(names, d, "total")
+    KE, PE, U = column(names, d, "kinetic"), column(names, d, "potential"), column(names, d, "internal")
+    M = column(names, d, "fluid_mass")[0]
+    # The potential in energy.csv is sum m (-g.x) (0 at z = 0); the potential energy the cube can
+    # release is measured from the floor: PE0 = M g (z_com(0) - floor).
+    PE0 = PE[0] - M * a.g * a.floor
+    growth = (E - E[0]) / PE0
+    i = int(np.argmax(growth))
+    rep.info(f"t = {t[0]:g} .. {t[-1]:g} s, {len(t)} samples; initial potential energy above the floor PE0 = {PE0:.6g} J")
+    rep.check("energy", growth[i] <= a.max_growth,
+              f"total energy growth max (E - E0)/PE0 = {growth[i]:.3e} at t = {t[i]:.4g} s (theory: viscosity only dissipates; at most {a.max_growth:g})")
+    rep.info(f"energy at the end: (E - E0)/PE0 = {growth[-1]:.4f} (dissipated {-growth[-1] * 100:.1f} % of PE0), kinetic {KE[-1] / PE0:.4f} PE0")
+    vmax = column(names, d, "vmax")
+    rep.info(f"largest fluid speed {vmax.max():.3f} m/s at t = {t[np.argmax(vmax)]:.4g} s")
+    if a.plot:
+        plt = pyplot()
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        ax.plot(t, KE / PE0, label="kinetic")
+        ax.plot(t, (PE - M * a.g * a.floor) / PE0, label="potential (above the floor)")
+        ax.plot(t, U / PE0, label="internal (elastic, fluid + walls)")
+        ax.plot(t, (E - M * a.g * a.floor) / PE0, "k", lw=2, label="total")
+        ax.axhline((E[0] - M * a.g * a.floor) / PE0 + a.max_growth, color="r", ls=":", label=f"limit: E0 + {a.max_growth:g} PE0")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("energy / PE0")
+        ax.set_title(a.title or "Crashed cube: energies")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+# Still water
+
+
+def damped_fit(t, y, omega0):
+    """(period, decay rate, RMS residual) of the best fit y = C + D t + exp(-lam t) (a cos wt + b sin wt)."""
+    best = (float("inf"), float("nan"), float("nan"))
+    tt = t - t[0]
+    for lam_rel in (0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4):
+        lam = lam_rel * omega0
+        env = np.exp(-lam * tt)
+        for w in omega0 * np.exp(np.linspace(math.log(0.4), math.log(2.5), 600)):
+            A = np.stack([np.ones_like(tt), tt, env * np.cos(w * tt), env * np.sin(w * tt)], axis=1)
+            coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+            r = float(np.sqrt(np.mean((A @ coef - y) ** 2)))
+            if r < best[0]:
+                best = (r, 2 * math.pi / w, lam)
+    return best[1], best[2], best[0]
+
+
+def extrema(t, y, width):
+    """[(t, y, +1 max | -1 min)]: samples that are the largest or smallest within +- width,
+    alternating (of two maxima in a row the larger is kept, of two minima the smaller)."""
+    out = []
+    for i in range(len(y)):
+        w = (t >= t[i] - width) & (t <= t[i] + width)
+        if t[i] - width < t[0] or t[i] + width > t[-1]:
+            continue  # too near the ends of the window to tell
+        kind = 1 if y[i] >= y[w].max() else (-1 if y[i] <= y[w].min() else 0)
+        if not kind:
+            continue
+        if out and out[-1][2] == kind:
+            if kind * y[i] > kind * out[-1][1]:
+                out[-1] = (t[i], y[i], kind)
+            continue
+        out.append((t[i], y[i], kind))
+    return out
+
+
+def cmd_still_water(a, rep):
+    H, g, rho0 = a.depth, a.g, a.rho0
+    c0 = a.c0 if a.c0 else 10 * math.sqrt(g * H)  # sph's default c0
+    pn, p = read_csv(os.path.join(a.dir, "gauge_pressure.csv"))
+    en, e = read_csv(os.path.join(a.dir, "energy.csv"))
+    t = column(pn, p, "time")
+    gauges = pn[2:]
+    z = np.array([float(n.split("_")[3]) for n in gauges])
+    exact = rho0 * g * (H - z)
+    settle = a.settle if a.settle is not None else 0.8 * t[-1]
+    w = t >= settle - 1e-12
+    if not np.any(w):
+        raise InputError(f"no pressure samples after the settling time {settle:g} s")
+    mean_p = p[w, 2:].mean(axis=0)
+    scale = rho0 * g * H
+    rms = math.sqrt(np.mean((mean_p - exact) ** 2)) / scale
+    rep.info(f"H = {H:g} m, c0 = {c0:.6g} m/s, rho0 g H = {scale:.6g} Pa; settled: mean over t = {settle:g} .. {t[-1]:g} s")
+    for zi, pi, ei in zip(z, mean_p, exact):
+        rep.info(f"  z = {zi:g} m: p = {pi:.2f} Pa, rho0 g (H - z) = {ei:.2f} Pa, difference {(pi - ei) / scale * 100:+.2f} % of rho0 g H")
+    rep.check("pressure", rms <= a.max_rms, f"RMS of p - rho0 g (H - z) over the gauges = {rms * 100:.2f} % of rho0 g H (at most {a.max_rms * 100:g} %)")
+    te, vmax = column(en, e, "time"), column(en, e, "vmax")
+    vref = math.sqrt(g * H)
+    M, KE = column(en, e, "fluid_mass"), column(en, e, "kinetic")
+    vrms = np.sqrt(2 * KE / M)
+    we = te >= settle - 1e-12
+    rep.check("speed", vmax[-1] <= a.max_speed * vref,
+              f"largest fluid speed at t = {te[-1]:g} s: {vmax[-1]:.3e} m/s = {vmax[-1] / vref:.2e} sqrt(gH) (at most {a.max_speed:g} sqrt(gH) = {a.max_speed * vref:.3e} m/s)")
+    rep.info(f"  after settling: largest speed up to {vmax[we].max():.3e} m/s, RMS speed {vrms[we].min():.2e} .. {vrms[we].max():.2e} m/s")
+    # The start-up oscillation at mid depth: its period against the quarter-wave mode 4H/c0. Fit
+    # p = C + D t + A exp(-lambda t) cos(omega t - phi) over the window by least squares: linear
+    # in C, D, A cos phi, A sin phi for given omega and lambda, which are searched on a grid
+    # (omega from 0.4 to 2.5 times 2 pi/(4H/c0)); the period is 2 pi/omega of the best fit.
+    k = int(np.argmin(abs(z - 0.5 * H)))
+    T0 = 4 * H / c0
+    win = t <= a.periods * T0
+    tt, yy = t[win], p[win, 2 + k]
+    T, lam, fit_rms = damped_fit(tt, yy, 2 * math.pi / T0)
+    ext = extrema(tt, yy, 0.25 * T0)
+    if math.isfinite(T):
+        rep.check("period", abs(T / T0 - 1) <= a.period_tol,
+                  f"start-up oscillation at z = {z[k]:g} m, t <= {tt[-1]:.3g} s: period {T:.4g} s (damped-sine fit, decay rate {lam:.3g} 1/s, "
+                  f"residual {fit_rms / scale * 100:.2f} % of rho0 g H), 4H/c0 = {T0:.4g} s, ratio {T / T0:.3f} (within {a.period_tol * 100:g} %)")
+        if len(ext) >= 3:
+            te = [e[0] for e in ext]
+            rep.info(f"  (mean spacing of its {len(te)} maxima and minima: period {2 * (te[-1] - te[0]) / (len(te) - 1):.4g} s)")
+    else:
+        rep.check("period", False, f"start-up oscillation at z = {z[k]:g} m: no oscillation found in t <= {a.periods * T0:.3g} s")
+    if a.plot:
+        plt = pyplot()
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.6, 4.0), gridspec_kw={"width_ratios": [1, 1.6]})
+        zz = np.linspace(0, H, 50)
+        ax1.plot(rho0 * g * (H - zz), zz, "k-", label=r"$\rho_0 g (H - z)$")
+        ax1.plot(mean_p, z, "o", mfc="none", label=f"gauges, t ≥ {settle:g} s")
+        ax1.set_xlabel("p [Pa]")
+        ax1.set_ylabel("z [m]")
+        ax1.set_title(f"settled pressure: RMS {rms * 100:.2f} % of ρ0gH")
+        ax1.grid(alpha=0.3)
+        ax1.legend(fontsize=8)
+        sel = t <= max(a.periods * T0, 8 * T0)
+        ax2.plot(t[sel], p[sel, 2 + k], "b-", lw=1, label=f"gauge z = {z[k]:g} m")
+        ax2.axhline(exact[k], color="k", ls="--", lw=1, label=r"$\rho_0 g (H - z)$")
+        for i in range(int(t[sel][-1] / T0) + 1):
+            ax2.axvline(i * T0, color="0.8", lw=0.8, zorder=0)
+        ax2.set_xlabel("t [s]  (grey lines every 4H/c0)")
+        ax2.set_ylabel("p [Pa]")
+        ax2.set_title(f"start-up oscillation: period {T:.3g} s, 4H/c0 = {T0:.3g} s")
+        ax2.grid(alpha=0.3, axis="y")
+        ax2.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+# Central gravity
+
+
+def ball_potential_energy(M, rho0, G, rmin):
+    """Potential energy of mass M as a ball of density rho0 centred on c, in phi of bodyforce.h."""
+    R = (3 * M / (4 * math.pi * rho0)) ** (1 / 3)
+    r = np.linspace(0, R, 20001)
+    phi = np.where(r >= rmin, -G / np.maximum(r, 1e-300), G * (0.5 * r * r / rmin**3 - 1.5 / rmin))
+    f = rho0 * phi * 4 * math.pi * r * r
+    return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(r))), R
+
+
+def cmd_central(a, rep):
+    names, d = read_csv(os.path.join(a.dir, "energy.csv"))
+    t = column(names, d, "time")
+    c = np.array(floats(a.center, 3, "--center"))
+    com = np.stack([column(names, d, "com_" + x) for x in "xyz"], axis=1) - c
+    dist = np.linalg.norm(com, axis=1)
+    i = int(np.argmax(dist))
+    rep.check("centre", dist[i] <= a.dp, f"centre of mass at most {dist[i]:.3e} m from the centre (t = {t[i]:.4g} s; within dp = {a.dp:g} m)")
+    E, PE = column(names, d, "total"), column(names, d, "potential")
+    M = column(names, d, "fluid_mass")[0]
+    PEball, Rb = ball_potential_energy(M, a.rho0, a.G, a.rmin)
+    release = PE[0] - PEball
+    growth = (E - E[0]) / release
+    j = int(np.argmax(growth))
+    rep.info(f"mass {M:.6g} kg; a ball of it at rho0 has radius {Rb:.4g} m and potential energy {PEball:.6g} J; the blob starts at {PE[0]:.6g} J: {release:.4g} J to release")
+    rep.check("energy", growth[j] <= a.max_growth, f"total energy growth max (E - E0) = {growth[j]:.3e} of that (t = {t[j]:.4g} s; at most {a.max_growth:g})")
+    snaps = snapshots(a.dir)
+    r0 = None
+    rows = []
+    for ts, s in snaps:
+        fl = s["kind"] == 0
+        r = np.linalg.norm(s["position"][fl] - c, axis=1)
+        rows.append((ts, int(fl.sum()), r.max(), math.sqrt(np.mean(r * r))))
+    n0, rmax0, rrms0 = rows[0][1], rows[0][2], rows[0][3]
+    rmax = max(r[2] for r in rows[1:]) if len(rows) > 1 else rmax0
+    lost = [r for r in rows if r[1] != n0]
+    rep.check("count", not lost, f"fluid particles: {n0} at the start, {rows[-1][1]} at the end, in all {len(rows)} snapshots the same: {'yes' if not lost else 'no'}")
+    rep.check("bounded", rmax <= rmax0, f"largest distance from the centre after t = 0: {rmax:.4g} m, initially {rmax0:.4g} m (the blob must not extend beyond its start)")
+    rep.check("collapse", rows[-1][3] < rrms0 and PE[-1] < PE[0],
+              f"RMS radius {rrms0:.4g} -> {rows[-1][3]:.4g} m (ball of the same mass at rho0: sqrt(3/5) R = {math.sqrt(0.6) * Rb:.4g} m); potential energy {PE[0]:.5g} -> {PE[-1]:.5g} J (must fall)")
+    if a.plot:
+        plt = pyplot()
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
+        ts = [r[0] for r in rows]
+        ax1.plot(ts, [r[2] for r in rows], "o-", label="largest distance")
+        ax1.plot(ts, [r[3] for r in rows], "s-", label="RMS distance")
+        ax1.axhline(rmax0, color="r", ls=":", label="initial largest distance")
+        ax1.axhline(math.sqrt(0.6) * Rb, color="k", ls="--", lw=1, label="RMS of a ball at ρ0")
+        ax1.set_xlabel("t [s]")
+        ax1.set_ylabel("distance from the centre [m]")
+        ax1.grid(alpha=0.3)
+        ax1.legend(fontsize=8)
+        ax2.semilogy(t, np.maximum(dist, 1e-20) / a.dp, label="|centre of mass - c| / dp")
+        ax2.semilogy(t, np.maximum(np.abs(E - E[0]), 1e-20) / release, label="|E - E0| / energy to release")
+        ax2.axhline(1, color="r", ls=":")
+        ax2.set_xlabel("t [s]")
+        ax2.grid(alpha=0.3)
+        ax2.legend(fontsize=8)
+        fig.suptitle(a.title or "Central gravity: a cube of water rounds up into a ball")
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+# Dam break: the front against alpha
+
+
+def cmd_alpha(a, rep):
+    sys.path.insert(0, HERE)
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+    import front_compare  # noqa: E402
+
+    runs = []
+    for spec in a.runs:
+        d, _, al = spec.rpartition(":")
+        if not d:
+            raise InputError(f"run {spec}: give DIR:ALPHA")
+        t, x = front_compare.load_sim(os.path.join(d, "front.csv"))
+        T = t * math.sqrt(2 * a.g / a.a)
+        if T[-1] < a.T - 1e-9:
+            raise InputError(f"{d}: the front reaches T = {T[-1]:.3f} only, not {a.T:g}")
+        runs.append((float(al), d, T, x / a.a, float(np.interp(a.T, T, x / a.a))))
+    runs.sort()
+    for al, d, _, _, z in runs:
+        rep.info(f"alpha = {al:g}: front Z = x/a = {z:.4f} at T = {a.T:g} ({d})")
+    zs = [r[4] for r in runs]
+    mono = all(z1 > z2 for z1, z2 in zip(zs, zs[1:]))
+    rep.check("monotone", mono, f"front at T = {a.T:g} falls as alpha grows: {' > '.join(f'{z:.4f}' for z in zs)} (alpha {', '.join(f'{r[0]:g}' for r in runs)})")
+    if a.plot:
+        plt = pyplot()
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        for al, d, T, Z, z in runs:
+            ax.plot(T, Z, label=f"α = {al:g}: Z({a.T:g}) = {z:.3f}")
+        for key, mk in (("mm_table2", "o"), ("ko", "s")):
+            te, ze = front_compare.dataset_tz(key, front_compare.DEFAULT_DATA, a.g)
+            ax.plot(te, ze, mk, mfc="none", color="k", ms=5, label=front_compare.DATASETS[key][1])
+        ax.axvline(a.T, color="0.5", ls=":")
+        ax.set_xlim(0, max(r[2][-1] for r in runs) * 1.02)
+        ax.set_ylim(1, max(r[3].max() for r in runs) * 1.05)
+        ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+        ax.set_ylabel(r"$Z = x_{front}/a$")
+        ax.set_title(a.title or "Dam break: surge front against the artificial viscosity α")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+# Gravity waves from a piston
+
+
+def dispersion_k(omega, H, g):
+    """Wavenumber of linear waves: omega^2 = g k tanh(k H) (Newton from the deep-water k)."""
+    k = max(omega * omega / g, omega / math.sqrt(g * H))
+    for _ in range(100):
+        f = g * k * math.tanh(k * H) - omega * omega
+        df = g * math.tanh(k * H) + g * k * H / math.cosh(k * H) ** 2
+        k -= f / df
+    return k
+
+
+def cmd_waves(a, rep):
+    H, g, Tp, S = a.depth, a.g, a.period, a.stroke
+    omega = 2 * math.pi / Tp
+    k = dispersion_k(omega, H, g)
+    c_th = omega / k
+    kh2 = 2 * k * H
+    height_th = S * 2 * (math.cosh(kh2) - 1) / (math.sinh(kh2) + kh2)
+    names, d = read_csv(os.path.join(a.dir, "gauge_height.csv"))
+    t = column(names, d, "time")
+    gauges = names[2:]
+    xs = np.array([float(n.split("_")[1]) for n in gauges])
+    t1, t2 = floats(a.window, 2, "--window")
+    w = (t >= t1) & (t <= t2)
+    if w.sum() < 10:
+        raise InputError(f"fewer than 10 samples in the window {t1:g} .. {t2:g} s")
+    tw = t[w]
+    A = np.stack([np.cos(omega * tw), np.sin(omega * tw), np.ones_like(tw)], axis=1)
+    amp, phase, resid = [], [], []
+    for j in range(len(gauges)):
+        y = d[w, 2 + j]
+        if not np.all(np.isfinite(y)):
+            raise InputError(f"gauge {gauges[j]} has no surface (NaN) in the window")
+        coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+        amp.append(math.hypot(coef[0], coef[1]))
+        phase.append(math.atan2(coef[1], coef[0]))  # eta = amp cos(omega t - phase): phase grows with x
+        resid.append(float(np.sqrt(np.mean((A @ coef - y) ** 2))))
+    amp, phase = np.array(amp), np.unwrap(np.array(phase))
+    rep.info(f"linear theory: T = {Tp:g} s, H = {H:g} m: k = {k:.4f} 1/m (L = {2 * math.pi / k:.4f} m), phase speed {c_th:.4f} m/s; "
+             f"piston stroke {S:g} m gives wave height {height_th:.4g} m (H/S = {height_th / S:.4f})")
+    rep.info(f"fit eta = A cos(omega t - phi) + C over t = {t1:g} .. {t2:g} s ({(t2 - t1) / Tp:.2f} periods) at each gauge:")
+    for x, am, ph, r in zip(xs, amp, phase, resid):
+        rep.info(f"  x = {x:g} m: height 2A = {2 * am:.4g} m ({2 * am / height_th * 100:.1f} % of theory), phase {ph:.3f} rad, residual {r:.2g} m")
+    if len(xs) >= 2:
+        slope = np.polyfit(xs, phase, 1)[0]  # d phi / dx = k
+        c_sim = omega / slope
+        rep.check("speed", abs(c_sim / c_th - 1) <= a.speed_tol,
+                  f"phase speed from the phase along x = {xs.min():g} .. {xs.max():g} m: {c_sim:.4f} m/s, linear dispersion {c_th:.4f} m/s, ratio {c_sim / c_th:.3f} (within {a.speed_tol * 100:g} %)")
+    hmean = 2 * amp.mean()
+    rep.check("height", abs(hmean / height_th - 1) <= a.height_tol,
+              f"wave height, mean over the gauges: {hmean:.4g} m, piston transfer function {height_th:.4g} m, ratio {hmean / height_th:.3f} (within {a.height_tol * 100:g} %)")
+    if a.plot:
+        plt = pyplot()
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8.0, 6.0), gridspec_kw={"height_ratios": [1.4, 1]})
+        for j, x in enumerate(xs):
+            ax1.plot(t, d[:, 2 + j] - H + 1.5 * height_th * j, lw=1, label=f"x = {x:g} m")
+        ax1.axvspan(t1, t2, color="0.92", zorder=0)
+        ax1.set_xlabel("t [s]")
+        ax1.set_ylabel("η [m] (offset per gauge)")
+        ax1.set_title(a.title or f"Piston wave maker, T = {Tp:g} s, depth {H:g} m, stroke {S:g} m")
+        ax1.legend(fontsize=7, ncol=3, loc="upper left")
+        ax1.grid(alpha=0.3)
+        ax2.plot(xs, 2 * amp, "o", label="wave height 2A (fit)")
+        ax2.axhline(height_th, color="k", ls="--", label="piston transfer function")
+        ax2.axhspan(height_th * (1 - a.height_tol), height_th * (1 + a.height_tol), color="g", alpha=0.1)
+        ax2.set_xlabel("x [m]")
+        ax2.set_ylabel("height [m]")
+        ax2.set_ylim(0, 1.5 * max(height_th, (2 * amp).max()))
+        ax3 = ax2.twinx()
+        ax3.plot(xs, phase - phase[0], "s", color="C3", mfc="none", label="phase (fit)")
+        ax3.plot(xs, k * (xs - xs[0]), "-", color="C3", lw=1, label="k (x - x0), linear dispersion")
+        ax3.set_ylabel("phase [rad]", color="C3")
+        h1, l1 = ax2.get_legend_handles_labels()
+        h2, l2 = ax3.get_legend_handles_labels()
+        ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower right")
+        ax2.grid(alpha=0.3)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+# Mixing tank
+
+
+def cmd_mixing(a, rep):
+    names, d = read_csv(os.path.join(a.dir, "energy.csv"))
+    t, Lz = column(names, d, "time"), column(names, d, "Lz")
+    n, M = column(names, d, "fluid_particles"), column(names, d, "fluid_mass")
+    rep.check("count", np.all(n == n[0]), f"fluid particles {int(n[0])} at the start, {int(n.min())} .. {int(n.max())} over the run (must not change)")
+    rep.check("mass", np.all(abs(M - M[0]) <= 1e-12 * M[0]), f"fluid mass {M[0]:.10g} kg at the start, {M.min():.10g} .. {M.max():.10g} kg over the run (must not change)")
+    snaps = snapshots(a.dir)
+    ids0 = np.sort(snaps[0][1]["id"])
+    same = all(np.array_equal(np.sort(s["id"]), ids0) for _, s in snaps)
+    rep.check("particles", same, f"every one of the {len(snaps)} snapshots holds the same {len(ids0)} particle ids: {'yes' if same else 'no'}")
+    ax = np.array(floats(a.axis, 2, "--axis"))
+    s0 = snaps[0][1]
+    fl = s0["kind"] == 0
+    r2 = ((s0["position"][fl, :2] - ax) ** 2).sum(axis=1)
+    Iz = float((s0["mass"][fl] * r2).sum())
+    s = np.clip(t / a.ramp, 0, 1) if a.ramp > 0 else np.ones_like(t)
+    Om = a.omega * np.where(s < 1, 0.5 * (1 - np.cos(np.pi * s)), 1.0)
+    rigid = Iz * Om
+    rep.info(f"fluid moment of inertia about the axis I = {Iz:.5g} kg m^2; stirrer omega = {a.omega:g} rad/s (ramp {a.ramp:g} s): rigid rotation I omega = {Iz * a.omega:.5g} kg m^2/s")
+    late = t >= a.ramp
+    rep.check("sign", np.all(Lz[late] > 0), f"Lz has the stirrer's sign (+) from the end of the ramp on: min Lz over t >= {a.ramp:g} s = {Lz[late].min():.4g} kg m^2/s")
+    # After the ramp the stirrer turns at omega: Lz must keep growing, so its mean over the second
+    # half of that time must exceed the mean over the first half.
+    mid = 0.5 * (a.ramp + t[-1])
+    first, second = late & (t < mid), t >= mid
+    if not first.any() or not second.any():
+        raise InputError(f"the run must go on after the ramp ({a.ramp:g} s): it ends at {t[-1]:g} s")
+    l_ramp = Lz[t <= a.ramp][-1]
+    rep.check("spin-up", Lz[-1] > l_ramp > 0 and Lz[second].mean() > Lz[first].mean(),
+              f"Lz grows: {l_ramp:.4g} at the end of the ramp, then mean {Lz[first].mean():.4g} over t = {a.ramp:g} .. {mid:g} s and {Lz[second].mean():.4g} over {mid:g} .. {t[-1]:g} s, {Lz[-1]:.4g} at the end")
+    rep.check("bound", np.all(Lz <= rigid + 1e-12), f"Lz never above the rigid rotation at the stirrer's speed I Omega(t): largest Lz/(I omega) = {np.max(Lz / (Iz * a.omega)):.3f}, at the end {Lz[-1] / (Iz * a.omega):.3f}")
+    if a.plot:
+        plt = pyplot()
+        fig, ax1 = plt.subplots(figsize=(6.4, 4.0))
+        ax1.plot(t, Lz, label="fluid Lz about the stirrer's axis")
+        ax1.plot(t, rigid, "k--", label="rigid rotation at the stirrer's speed, I Ω(t)")
+        ax1.set_xlabel("t [s]")
+        ax1.set_ylabel(r"$L_z$ [kg m²/s]")
+        ax1.set_title(a.title or "Mixing tank: the fluid spun up by the stirrer")
+        ax1.grid(alpha=0.3)
+        ax1.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+
+    def common(sp, dir_arg=True):
+        if dir_arg:
+            sp.add_argument("dir", help="the run's output folder")
+        sp.add_argument("--plot", help="write the comparison to this PNG")
+        sp.add_argument("--title", help="plot title")
+        sp.add_argument("--g", type=float, default=G_EARTH, help="|g| [m/s^2] (default 9.81)")
+        sp.add_argument("--rho0", type=float, default=1000.0, help="reference density [kg/m^3] (default 1000)")
+        sp.add_argument("--report-only", default="", help="criteria to report but not assert, comma-separated (known misses)")
+
+    sp = sub.add_parser("energy", help="crashed cube: the total energy must not grow")
+    common(sp)
+    sp.add_argument("--floor", type=float, default=0.0, help="z of the floor [m] (default 0)")
+    sp.add_argument("--max-growth", type=float, default=0.01, help="largest allowed E - E0 in units of PE0 (default 0.01)")
+
+    sp = sub.add_parser("still-water", help="tank at rest: hydrostatic pressure, rest, acoustic period")
+    common(sp)
+    sp.add_argument("--depth", type=float, required=True, help="water depth H [m]")
+    sp.add_argument("--c0", type=float, help="speed of sound [m/s] (default sph's, 10 sqrt(gH))")
+    sp.add_argument("--settle", type=float, help="settled after this time [s] (default: the last 20 %% of the run)")
+    sp.add_argument("--max-rms", type=float, default=0.03, help="RMS pressure error in units of rho0 g H (default 0.03)")
+    sp.add_argument("--max-speed", type=float, default=1e-3, help="largest speed in units of sqrt(gH) (default 1e-3)")
+    sp.add_argument("--period-tol", type=float, default=0.15, help="relative tolerance of the period against 4H/c0 (default 0.15)")
+    sp.add_argument("--periods", type=float, default=6.0, help="window of the period fit, in periods 4H/c0 from t = 0 (default 6)")
+
+    sp = sub.add_parser("central", help="central gravity: centre of mass, boundedness, energy")
+    common(sp)
+    sp.add_argument("--dp", type=float, required=True, help="particle spacing [m]")
+    sp.add_argument("--G", type=float, required=True, help="-sph_central_gravity [m^3/s^2]")
+    sp.add_argument("--rmin", type=float, required=True, help="-sph_central_rmin [m]")
+    sp.add_argument("--center", default="0,0,0", help="-sph_central_point (default 0,0,0)")
+    sp.add_argument("--max-growth", type=float, default=0.01, help="largest allowed E - E0 in units of the energy to release (default 0.01)")
+
+    sp = sub.add_parser("alpha", help="dam break: the front at T must fall as alpha grows")
+    common(sp, dir_arg=False)
+    sp.add_argument("runs", nargs="+", help="DIR:ALPHA of each run")
+    sp.add_argument("--a", type=float, required=True, help="column width a [m]")
+    sp.add_argument("--T", type=float, required=True, help="T = t sqrt(2g/a) at which the fronts are compared")
+
+    sp = sub.add_parser("waves", help="piston wave maker: phase speed and wave height")
+    common(sp)
+    sp.add_argument("--depth", type=float, required=True, help="still-water depth H [m]")
+    sp.add_argument("--period", type=float, required=True, help="paddle period [s]")
+    sp.add_argument("--stroke", type=float, required=True, help="paddle stroke S = 2 x amplitude [m]")
+    sp.add_argument("--window", required=True, help="t1,t2: the fit window [s] (steady waves, before reflections return)")
+    sp.add_argument("--speed-tol", type=float, default=0.05, help="relative tolerance of the phase speed (default 0.05)")
+    sp.add_argument("--height-tol", type=float, default=0.15, help="relative tolerance of the wave height (default 0.15)")
+
+    sp = sub.add_parser("mixing", help="stirred tank: conservation and angular momentum")
+    common(sp)
+    sp.add_argument("--omega", type=float, required=True, help="stirrer angular velocity [rad/s]")
+    sp.add_argument("--ramp", type=float, default=0.0, help="stirrer ramp time [s] (default 0)")
+    sp.add_argument("--axis", required=True, help="x,y of the stirrer's vertical axis [m]")
+
+    a = p.parse_args(argv)
+    rep = Report([s for s in a.report_only.split(",") if s])
+    label = a.cmd if not getattr(a, "dir", None) else f"{a.cmd} {a.dir}"
+    print(f"validate.py {label}:")
+    try:
+        {"energy": cmd_energy, "still-water": cmd_still_water, "central": cmd_central, "alpha": cmd_alpha,
+         "waves": cmd_waves, "mixing": cmd_mixing}[a.cmd](a, rep)
+    except (InputError, OSError, KeyError, ValueError) as e:
+        print(f"validate.py: error: {e}")
+        return 2
+    return rep.finish(f"validate.py {a.cmd}")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
