@@ -80,8 +80,8 @@ PetscErrorCode CheckpointWrite(Sim *sim, PetscInt step, PetscReal t, PetscReal d
     PetscCall(PetscViewerFlush(viewer));
     raise(SIGKILL); // -sph_checkpoint_crash: the test of a crash in the middle of a checkpoint
   }
-  const PetscInt  ivals[] = {step, sim->out.count, sim->dom.removed, ck->count};
-  const char     *inames[] = {"step", "output_count", "removed", "checkpoint"};
+  const PetscInt  ivals[] = {step, sim->out.count, sim->dom.removed, ck->count, sim->history};
+  const char     *inames[] = {"step", "output_count", "removed", "checkpoint", "history"};
   const PetscReal rvals[] = {t, dt, sim->amax, sim->cmax, sim->mumax, sim->mon.dt_first, sim->out.next, sim->probes.next};
   const char     *rnames[] = {"time", "dt", "amax", "cmax", "mumax", "dt_first", "output_next", "probe_next"};
   for (size_t k = 0; k < sizeof(ivals) / sizeof(ivals[0]); k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", inames[k], PETSC_INT, &ivals[k]));
@@ -174,11 +174,12 @@ PetscErrorCode CheckpointLoad(Sim *sim, RestartInfo *ri)
   PetscCheck(exists, sim->comm, PETSC_ERR_FILE_OPEN, "-sph_restart %s: cannot read the file", file);
   PetscCall(PetscViewerHDF5Open(sim->comm, file, FILE_MODE_READ, &viewer));
   PetscCall(OutputReadState(sim->sw, viewer));
-  PetscInt  *iv[]     = {&ri->step, &ri->out_count, &ri->removed, &ri->count};
-  const char *inames[] = {"step", "output_count", "removed", "checkpoint"};
+  PetscInt  *iv[]     = {&ri->step, &ri->out_count, &ri->removed, &ri->count, &ri->history};
+  const char *inames[] = {"step", "output_count", "removed", "checkpoint", "history"};
+  const PetscInt none  = 0; // an attribute missing from an older checkpoint: no Verlet history
   PetscReal *rv[]     = {&ri->time, &ri->dt, &ri->amax, &ri->cmax, &ri->mumax, &ri->dt_first, &ri->out_next, &ri->probe_next};
   const char *rnames[] = {"time", "dt", "amax", "cmax", "mumax", "dt_first", "output_next", "probe_next"};
-  for (size_t k = 0; k < sizeof(iv) / sizeof(iv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", inames[k], PETSC_INT, NULL, iv[k]));
+  for (size_t k = 0; k < sizeof(iv) / sizeof(iv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", inames[k], PETSC_INT, k == 4 ? &none : NULL, iv[k]));
   for (size_t k = 0; k < sizeof(rv) / sizeof(rv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", rnames[k], PETSC_REAL, NULL, rv[k]));
   PetscCall(PetscMalloc2(ri->out_count, &ri->snap_times, ri->out_count, &ri->snap_npoints));
   std::vector<PetscReal> npts(ri->out_count);

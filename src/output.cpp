@@ -26,10 +26,11 @@ static const struct {
   {FIELD_KIND,  1}, // the integer fields are scalars: Output::buf holds one entry per particle
   {FIELD_GROUP, 1},
   {FIELD_GID,   1},
-  {FIELD_X0,    3}, // checkpoints only
+  {FIELD_X0,    3}, // checkpoints only from here on
+  {FIELD_PREV,  4},
 };
 static constexpr size_t nfields = sizeof(fields) / sizeof(fields[0]);
-static constexpr size_t nsnapshot = nfields - 1; // the fields of a snapshot
+static constexpr size_t nsnapshot = nfields - 2; // the fields of a snapshot
 static_assert(nfields == sizeof(((Output *)nullptr)->vecs) / sizeof(Vec), "one Vec per field");
 
 // Rank 0 only: creates dir and its parents and checks a file can be made in it.
@@ -249,6 +250,12 @@ PetscErrorCode OutputReadState(DM sw, PetscViewer viewer)
     PetscDataType      type;
     void              *data;
 
+    // Checkpoints from before the Verlet scheme have no history (and CheckpointLoad says so).
+    if (!std::strcmp(fields[k].name, FIELD_PREV)) {
+      PetscBool has;
+      PetscCall(PetscViewerHDF5HasDataset(viewer, FIELD_PREV, &has));
+      if (!has) continue;
+    }
     // VecLoad splits the particles evenly over the ranks; a migration then sends them home.
     PetscCall(VecCreate(comm, &v));
     PetscCall(PetscObjectSetName((PetscObject)v, fields[k].name));

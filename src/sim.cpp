@@ -1,6 +1,7 @@
 // Setting up a simulation and its time loop.
 #include "sph/sim.h"
 #include "sph/log.h"
+#include "sph/verlet.h"
 #include <algorithm>
 #include <cmath>
 #include <sys/resource.h>
@@ -27,12 +28,15 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
 {
   TSAdapt   adapt;
   PetscReal theta = 0.5;
+  PetscInt  verlet_steps = 40;
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(sim->comm, NULL, "Time integration options", NULL);
   PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the seed's two-stage Runge-Kutta (-ts_type rk -ts_rk_type theta): 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
+  PetscCall(PetscOptionsInt("-sph_verlet_steps", "Verlet scheme (-ts_type sphverlet): a first-order step every this many steps", NULL, verlet_steps, &verlet_steps, NULL));
   PetscOptionsEnd();
   PetscCall(RegisterThetaRK(theta));
+  PetscCall(TSRegisterSPHVerlet());
   PetscCall(TSCreate(sim->comm, &sim->ts));
   PetscCall(TSSetProblemType(sim->ts, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(sim->ts, NULL, RHSFunction, sim));
@@ -45,6 +49,7 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
   PetscCall(TSGetAdapt(sim->ts, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(sim->ts));
+  PetscCall(TSSPHVerletSetSteps(sim->ts, verlet_steps));
   PetscCall(TSSetSolution(sim->ts, sim->U));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -125,6 +130,8 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
     sim->amax         = ri.amax;
     sim->cmax         = ri.cmax;
     sim->mumax        = ri.mumax;
+    sim->history      = (PetscBool)(ri.history != 0);
+    sim->history_dt   = ri.dt;
     sim->mon.dt_first = ri.dt_first;
     sim->dom.removed  = ri.removed;
     sim->probes.next  = ri.probe_next;
@@ -132,6 +139,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
     while (sim->ck.next <= ri.time * (1 + 1e-12)) sim->ck.next += sim->ck.interval;
     PetscCall(OutputRestore(&sim->out, ri.out_count, ri.out_next, ri.snap_times, ri.snap_npoints));
     PetscCall(PetscFree2(ri.snap_times, ri.snap_npoints));
+    PetscCall(SimHistoryFromSwarm(sim));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -156,6 +164,7 @@ PetscErrorCode SimSyncSwarm(Sim *sim)
   }
   PetscCall(ParticlesRestoreFields(sim->sw, &f));
   PetscCall(VecRestoreArrayRead(sim->U, &u));
+  PetscCall(SimHistoryToSwarm(sim));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -218,7 +227,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
     PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
     sim->own_cap = (PetscInt)(1.2 * n) + 16;
     PetscCall(PetscMalloc6(sim->own_cap, &sim->own_gid, sim->own_cap, &sim->own_kind, sim->own_cap, &sim->own_group, sim->own_cap, &sim->own_m, 3 * sim->own_cap, &sim->xref, 3 * sim->own_cap, &sim->own_x0));
-    PetscCall(PetscMalloc4(sim->own_cap, &sim->perm, sim->own_cap, &sim->keys, 3 * sim->own_cap, &sim->pwork, sim->own_cap, &sim->iwork));
+    PetscCall(PetscMalloc4(sim->own_cap, &sim->perm, sim->own_cap, &sim->keys, 4 * sim->own_cap, &sim->pwork, sim->own_cap, &sim->iwork));
   }
   PetscCall(SortParticles(sim));
 
@@ -272,6 +281,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
     PetscCall(TSSetTimeStep(sim->ts, dt));
     PetscCall(TSSetStepNumber(sim->ts, steps));
   }
+  if (sim->ts) PetscCall(SimHistoryFromSwarm(sim)); // the particles were reordered
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -34,12 +34,21 @@ foreach(np 1 2 3 4)
 endforeach()
 sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
+# The same under the Verlet scheme, whose history of the previous step moves with the particles.
+foreach(np 2 3)
+  sph_mpi_test(parallel_verlet_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -ts_type sphverlet -test_dir parallel_verlet_np${np})
+endforeach()
 
 # The dam break at CI resolution against Martin & Moyce (1952) and Koshizuka & Oka (1996).
 sph_mpi_test(dambreak_run 3 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/dam_break_ci.opts -sph_output_dir dambreak_ci)
 set_tests_properties(dambreak_run PROPERTIES FIXTURES_SETUP dambreak)
 add_test(NAME dambreak_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_ci/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_ci/front.png)
 set_tests_properties(dambreak_front PROPERTIES FIXTURES_REQUIRED dambreak)
+# The same under the Verlet scheme.
+sph_mpi_test(dambreak_verlet_run 3 $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/dam_break_ci.opts -ts_type sphverlet -sph_output_dir dambreak_verlet)
+set_tests_properties(dambreak_verlet_run PROPERTIES FIXTURES_SETUP dambreak_verlet)
+add_test(NAME dambreak_verlet_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_verlet/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_verlet/front.png)
+set_tests_properties(dambreak_verlet_front PROPERTIES FIXTURES_REQUIRED dambreak_verlet)
 
 # Time integration through PETSc TS: a free-falling cube's centre of mass.
 add_executable(test_freefall test_freefall.cpp)
@@ -50,6 +59,13 @@ sph_mpi_test(freefall_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type 
 sph_mpi_test(freefall_rk2a 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type 2a -test_exact)
 sph_mpi_test(freefall_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 0.5 -test_exact)
 sph_mpi_test(freefall_midpoint_theta 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
+# The Verlet scheme (one RHS evaluation per step) is exact for constant acceleration; on a
+# linear central gravity it is second order, and first order with a first-order step at every step.
+sph_mpi_test(freefall_verlet 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type sphverlet -test_exact)
+set(HARMONIC -sph_central_gravity 4 -sph_central_point 0.02,0.02,0.12 -sph_central_rmin 1)
+sph_mpi_test(freefall_harmonic_verlet 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1000000 -test_order 2)
+sph_mpi_test(freefall_harmonic_verlet_steps1 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1 -test_order 1)
+sph_mpi_test(freefall_harmonic_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type rk -ts_rk_type theta -test_order 2)
 
 # A particle leaving the domain is reported, then removed or (-sph_outside error) stops the run.
 set(FALLOUT -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1
@@ -82,7 +98,10 @@ add_test(NAME restart_np2 COMMAND ${RESTART} equal --np 2 --dir restart_np2 -- $
 add_test(NAME restart_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
 add_test(NAME restart_after_kill COMMAND ${RESTART} kill --np 2 --dir restart_after_kill -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
 add_test(NAME restart_sigterm COMMAND ${RESTART} sigterm --np 2 --dir restart_sigterm -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE})
-set_tests_properties(restart_np2 restart_np2_to_np3 restart_after_kill restart_sigterm PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+# The Verlet scheme's history of the previous step goes into the checkpoint.
+add_test(NAME restart_verlet_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_verlet_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE} -ts_type sphverlet)
+add_test(NAME restart_verlet_after_kill COMMAND ${RESTART} kill --np 2 --dir restart_verlet_after_kill -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE} -ts_type sphverlet)
+set_tests_properties(restart_np2 restart_np2_to_np3 restart_after_kill restart_sigterm restart_verlet_np2_to_np3 restart_verlet_after_kill PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 
 # Bad input: a table of invalid options, each stopping the run with a message naming it.
 add_test(NAME bad_input COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py --

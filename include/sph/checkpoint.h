@@ -22,6 +22,7 @@ typedef struct {
 typedef struct {
   PetscReal time, dt, amax, cmax, mumax, dt_first, out_next, probe_next;
   PetscInt  step, out_count, removed, count; // out_count: snapshots written before the checkpoint
+  PetscInt  history;                          // the particles' FIELD_PREV holds the Verlet scheme's previous step
   PetscReal *snap_times;                      // their times and particle counts
   PetscInt  *snap_npoints;
 } RestartInfo;

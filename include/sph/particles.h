@@ -15,11 +15,12 @@ enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2 };
 #define FIELD_GROUP "group"    // PetscInt: the object the particle was made by
 #define FIELD_GID   "id"       // PetscInt64: global id, never changes
 #define FIELD_X0    "initial_position" // 3 reals: where the particle was at t = 0 (prescribed motion)
+#define FIELD_PREV  "previous_state"   // 4 reals: v and rho one step back, for -ts_type sphverlet (verlet.h)
 
 // Raw access to every field of the local particles, checked out together.
 typedef struct {
   PetscInt    n;
-  PetscReal  *x, *v, *rho, *p, *m, *x0;
+  PetscReal  *x, *v, *rho, *p, *m, *x0, *prev;
   PetscInt   *kind, *group, *rank;
   PetscInt64 *gid;
 } ParticleFields;
@@ -28,5 +29,5 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw);
 PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f);
 PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f);
 // Reorders the local particles: new particle i is old particle perm[i]. work must hold
-// 3*n reals; iwork n PetscInt64. Used to keep particles in cell order.
+// 4*n reals; iwork n PetscInt64. Used to keep particles in cell order.
 PetscErrorCode ParticlesPermute(DM sw, const PetscInt perm[], PetscReal work[], PetscInt64 iwork[]);

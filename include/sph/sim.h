@@ -45,6 +45,8 @@ typedef struct {
   PetscReal *pwork;
   PetscInt64 *iwork;
   PetscReal amax, cmax, mumax; // maxima over the RHS evaluations of the current step
+  PetscBool history;       // the swarm's FIELD_PREV holds the Verlet scheme's previous step,
+  PetscReal history_dt;    // of this dt (carried through rebuilds and checkpoints)
   PetscInt  nrhs, nrebuild;
   Output    out;
   Probes    probes;
@@ -61,6 +63,8 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t); // migrate, sor
 PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F); // the TS RHS
 PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t);             // moving walls to their law at t
 PetscErrorCode SimSyncSwarm(Sim *sim);                            // U -> swarm fields, pressure
+PetscErrorCode SimHistoryToSwarm(Sim *sim);                       // Verlet history -> FIELD_PREV (verlet.cpp)
+PetscErrorCode SimHistoryFromSwarm(Sim *sim);                     // FIELD_PREV -> the TS's Verlet history
 PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step from the last RHS maxima
 PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, StepStatus *st); // health, displacement, progress
 PetscErrorCode SimPrintProgress(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, PetscReal t_end);

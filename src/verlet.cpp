@@ -1,0 +1,221 @@
+// The Verlet scheme of verlet.h as a PETSc TS type, and the simulation's handling of its history.
+#include <petsc/private/tsimpl.h>
+#include "sph/verlet.h"
+#include "sph/sim.h"
+
+typedef struct {
+  Vec       F;       // the RHS at the current state
+  Vec       prev;    // v and rho of the previous step (entries 3..6 of each particle's block)
+  PetscBool valid;   // prev holds the previous step
+  PetscReal dt_prev; // the previous step's dt
+  PetscInt  nsteps;  // a first-order step every nsteps steps
+} TS_SPHVerlet;
+
+static PetscErrorCode TSStep_SPHVerlet(TS ts)
+{
+  TS_SPHVerlet   *vl = (TS_SPHVerlet *)ts->data;
+  const PetscReal dt = ts->time_step;
+  const PetscReal *f;
+  PetscReal       *u, *p;
+  PetscInt         n;
+
+  PetscFunctionBeginUser;
+  PetscCall(TSPreStage(ts, ts->ptime));
+  PetscCall(TSComputeRHSFunction(ts, ts->ptime, ts->vec_sol, vl->F));
+  // The first-order step starts the scheme and, repeated, damps the odd-even mode of the
+  // three-level velocity update.
+  const PetscBool first = (PetscBool)(!vl->valid || ts->steps % vl->nsteps == 0);
+  // Over the span [t - dt_prev, t + dt], centred on t to O(dt^2) for a smoothly varying dt;
+  // 2 dt (DualSPHysics) would be first order wherever dt changes.
+  const PetscReal span = first ? dt : vl->dt_prev + dt;
+  PetscCall(VecGetLocalSize(ts->vec_sol, &n));
+  PetscCall(VecGetArray(ts->vec_sol, &u));
+  PetscCall(VecGetArrayRead(vl->F, &f));
+  PetscCall(VecGetArray(vl->prev, &p));
+  for (PetscInt b = 0; b < n; b += STATE_DOF) {
+    for (PetscInt d = 0; d < 3; d++) u[b + d] += dt * (f[b + d] + 0.5 * dt * f[b + 3 + d]);
+    for (PetscInt d = 3; d < STATE_DOF; d++) {
+      const PetscReal now = u[b + d];
+      u[b + d]            = (first ? now : p[b + d]) + span * f[b + d];
+      p[b + d]            = now;
+    }
+  }
+  PetscCall(VecRestoreArray(vl->prev, &p));
+  PetscCall(VecRestoreArrayRead(vl->F, &f));
+  PetscCall(VecRestoreArray(ts->vec_sol, &u));
+  vl->valid   = PETSC_TRUE;
+  vl->dt_prev = dt;
+  PetscCall(TSPostStage(ts, ts->ptime, 0, &ts->vec_sol));
+  ts->ptime += dt;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSSetUp_SPHVerlet(TS ts)
+{
+  TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
+  PetscInt      n;
+
+  PetscFunctionBeginUser;
+  PetscCall(TSCheckImplicitTerm(ts));
+  PetscCall(VecGetLocalSize(ts->vec_sol, &n));
+  PetscCheck(n % STATE_DOF == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the local size %" PetscInt_FMT " is not a multiple of %d (x, v, rho per particle)", n, STATE_DOF);
+  PetscCall(VecDuplicate(ts->vec_sol, &vl->F));
+  if (!vl->prev) PetscCall(VecDuplicate(ts->vec_sol, &vl->prev)); // TSSPHVerletGetHistory may have made it
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSReset_SPHVerlet(TS ts)
+{
+  TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecDestroy(&vl->F));
+  PetscCall(VecDestroy(&vl->prev));
+  vl->valid = PETSC_FALSE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSSPHVerletSetSteps_SPHVerlet(TS ts, PetscInt n)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(n >= 1, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_OUTOFRANGE, "-sph_verlet_steps %" PetscInt_FMT " must be at least 1", n);
+  ((TS_SPHVerlet *)ts->data)->nsteps = n;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSSPHVerletGetHistory_SPHVerlet(TS ts, Vec *prev, PetscBool *valid, PetscReal *dt_prev)
+{
+  TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
+
+  PetscFunctionBeginUser;
+  if (!vl->prev) PetscCall(VecDuplicate(ts->vec_sol, &vl->prev));
+  *prev    = vl->prev;
+  *valid   = vl->valid;
+  *dt_prev = vl->dt_prev;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSSPHVerletSetHistory_SPHVerlet(TS ts, PetscBool valid, PetscReal dt_prev)
+{
+  TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
+
+  PetscFunctionBeginUser;
+  vl->valid   = valid;
+  vl->dt_prev = dt_prev;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSDestroy_SPHVerlet(TS ts)
+{
+  PetscFunctionBeginUser;
+  PetscCall(TSReset_SPHVerlet(ts));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletSetSteps_C", NULL));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletGetHistory_C", NULL));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletSetHistory_C", NULL));
+  PetscCall(PetscFree(ts->data));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSView_SPHVerlet(TS ts, PetscViewer viewer)
+{
+  PetscBool ascii;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
+  if (ascii) PetscCall(PetscViewerASCIIPrintf(viewer, "  Verlet, a first-order step every %" PetscInt_FMT " steps\n", ((TS_SPHVerlet *)ts->data)->nsteps));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TSCreate_SPHVerlet(TS ts)
+{
+  TS_SPHVerlet *vl;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscNew(&vl));
+  vl->nsteps               = 40;
+  ts->data                 = (void *)vl;
+  ts->ops->setup           = TSSetUp_SPHVerlet;
+  ts->ops->step            = TSStep_SPHVerlet;
+  ts->ops->reset           = TSReset_SPHVerlet;
+  ts->ops->destroy         = TSDestroy_SPHVerlet;
+  ts->ops->view            = TSView_SPHVerlet;
+  ts->default_adapt_type   = TSADAPTNONE;
+  ts->usessnes             = PETSC_FALSE;
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletSetSteps_C", TSSPHVerletSetSteps_SPHVerlet));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletGetHistory_C", TSSPHVerletGetHistory_SPHVerlet));
+  PetscCall(PetscObjectComposeFunction((PetscObject)ts, "TSSPHVerletSetHistory_C", TSSPHVerletSetHistory_SPHVerlet));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode TSRegisterSPHVerlet(void)
+{
+  PetscFunctionBeginUser;
+  PetscCall(TSRegister(TSSPHVERLET, TSCreate_SPHVerlet));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode TSSPHVerletSetSteps(TS ts, PetscInt n)
+{
+  PetscFunctionBeginUser;
+  PetscTryMethod(ts, "TSSPHVerletSetSteps_C", (TS, PetscInt), (ts, n));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode TSSPHVerletGetHistory(TS ts, Vec *prev, PetscBool *valid, PetscReal *dt_prev)
+{
+  PetscFunctionBeginUser;
+  *prev  = NULL;
+  *valid = PETSC_FALSE;
+  PetscTryMethod(ts, "TSSPHVerletGetHistory_C", (TS, Vec *, PetscBool *, PetscReal *), (ts, prev, valid, dt_prev));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode TSSPHVerletSetHistory(TS ts, PetscBool valid, PetscReal dt_prev)
+{
+  PetscFunctionBeginUser;
+  PetscTryMethod(ts, "TSSPHVerletSetHistory_C", (TS, PetscBool, PetscReal), (ts, valid, dt_prev));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The history is per particle: it goes into the swarm field FIELD_PREV before a rebuild
+// migrates and sorts the particles (and before a checkpoint), and comes back after.
+PetscErrorCode SimHistoryToSwarm(Sim *sim)
+{
+  ParticleFields   f;
+  Vec              prev;
+  const PetscReal *p;
+
+  PetscFunctionBeginUser;
+  if (!sim->ts) PetscFunctionReturn(PETSC_SUCCESS); // set up, or restarting: sim->history stands
+  PetscCall(TSSPHVerletGetHistory(sim->ts, &prev, &sim->history, &sim->history_dt));
+  if (!sim->history) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(VecGetArrayRead(prev, &p));
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  for (PetscInt i = 0; i < f.n; i++)
+    for (PetscInt d = 0; d < 4; d++) f.prev[4 * i + d] = p[STATE_DOF * i + 3 + d];
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  PetscCall(VecRestoreArrayRead(prev, &p));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SimHistoryFromSwarm(Sim *sim)
+{
+  ParticleFields f;
+  Vec            prev;
+  PetscBool      valid;
+  PetscReal      dt_prev, *p;
+
+  PetscFunctionBeginUser;
+  PetscCall(TSSPHVerletGetHistory(sim->ts, &prev, &valid, &dt_prev));
+  if (!prev) PetscFunctionReturn(PETSC_SUCCESS); // not the Verlet scheme
+  if (sim->history) {
+    PetscCall(VecGetArray(prev, &p));
+    PetscCall(ParticlesGetFields(sim->sw, &f));
+    for (PetscInt i = 0; i < f.n; i++)
+      for (PetscInt d = 0; d < 4; d++) p[STATE_DOF * i + 3 + d] = f.prev[4 * i + d];
+    PetscCall(ParticlesRestoreFields(sim->sw, &f));
+    PetscCall(VecRestoreArray(prev, &p));
+  }
+  PetscCall(TSSPHVerletSetHistory(sim->ts, sim->history, sim->history_dt));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
