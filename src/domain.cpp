@@ -6,6 +6,30 @@ static PetscErrorCode DomainSetUpLayout(Domain *dom);
 
 const char *const OutsidePolicies[] = {"remove", "error", "OutsidePolicy", "OUTSIDE_", NULL};
 
+PetscErrorCode DomainSetFromOptions(MPI_Comm comm, Domain *dom)
+{
+  char periodic[8] = "";
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(dom, sizeof(*dom)));
+  dom->outside     = OUTSIDE_REMOVE;
+  dom->balance     = 1.15;
+  dom->wall_weight = 0.2;
+  PetscOptionsBegin(comm, NULL, "Domain options", NULL);
+  PetscCall(PetscOptionsEnum("-sph_outside", "What to do with a particle that leaves the domain: remove (reported) or error", NULL, OutsidePolicies, (PetscEnum)dom->outside, (PetscEnum *)&dom->outside, NULL));
+  PetscCall(PetscOptionsReal("-sph_balance", "Recompute the rank boxes when the load imbalance (max/mean work per rank) exceeds this (0: never)", NULL, dom->balance, &dom->balance, NULL));
+  PetscCall(PetscOptionsReal("-sph_balance_wall_weight", "Work of a fixed wall particle relative to a fluid particle, for load balancing", NULL, dom->wall_weight, &dom->wall_weight, NULL));
+  PetscCall(PetscOptionsString("-sph_periodic", "Periodic directions, e.g. x or xy: the domain box (-sph_domain, by default the particles' box along these directions) is one period", NULL, periodic, periodic, sizeof(periodic), NULL));
+  PetscOptionsEnd();
+  for (const char *c = periodic; *c; c++) {
+    PetscCheck(*c >= 'x' && *c <= 'z', comm, PETSC_ERR_ARG_WRONG, "-sph_periodic %s: use the letters x, y and z", periodic);
+    dom->periodic[*c - 'x'] = PETSC_TRUE;
+  }
+  PetscCheck(dom->balance == 0 || dom->balance >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance %g must be 0 (off) or at least 1", (double)dom->balance);
+  PetscCheck(dom->wall_weight >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance_wall_weight %g must not be negative", (double)dom->wall_weight);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom)
 {
   PetscMPIInt size;
@@ -14,24 +38,12 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCall(PetscMemzero(dom, sizeof(*dom)));
   for (PetscInt d = 0; d < 3; d++) {
     PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "domain is empty along %c: [%g, %g]", (char)('x' + d), (double)lo[d], (double)hi[d]);
     dom->lo[d] = lo[d];
     dom->hi[d] = hi[d];
     n[d]       = PetscMax(1, (PetscInt)std::floor((hi[d] - lo[d]) / cellmin));
   }
-  dom->outside      = OUTSIDE_REMOVE;
-  dom->balance      = 1.15;
-  dom->wall_weight  = 0.2;
-  PetscOptionsBegin(comm, NULL, "Domain options", NULL);
-  PetscCall(PetscOptionsEnum("-sph_outside", "What to do with a particle that leaves the domain: remove (reported) or error", NULL, OutsidePolicies, (PetscEnum)dom->outside, (PetscEnum *)&dom->outside, NULL));
-  PetscCall(PetscOptionsReal("-sph_balance", "Recompute the rank boxes when the load imbalance (max/mean work per rank) exceeds this (0: never)", NULL, dom->balance, &dom->balance, NULL));
-  PetscCall(PetscOptionsReal("-sph_balance_wall_weight", "Work of a fixed wall particle relative to a fluid particle, for load balancing", NULL, dom->wall_weight, &dom->wall_weight, NULL));
-  PetscOptionsEnd();
-  PetscCheck(dom->balance == 0 || dom->balance >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance %g must be 0 (off) or at least 1", (double)dom->balance);
-  PetscCheck(dom->wall_weight >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_balance_wall_weight %g must not be negative", (double)dom->wall_weight);
-
   PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[1], n[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, NULL, NULL, NULL, &dom->da));
   PetscCall(PetscObjectSetName((PetscObject)dom->da, "cells"));
   // Slices along x by default (the seed's layout); -da_processors_x/y/z choose any other.
@@ -157,7 +169,7 @@ PetscErrorCode DomainDestroy(Domain *dom)
 PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g] x [%g, %g] m, %" PetscInt_FMT " x %" PetscInt_FMT " x %" PetscInt_FMT " cells of %g x %g x %g m, %d x %d x %d ranks, particles outside: %s\n", (double)dom->lo[0], (double)dom->hi[0], (double)dom->lo[1], (double)dom->hi[1], (double)dom->lo[2], (double)dom->hi[2], dom->n[0], dom->n[1], dom->n[2], (double)dom->cell[0], (double)dom->cell[1], (double)dom->cell[2], dom->P[0], dom->P[1], dom->P[2], OutsidePolicies[dom->outside]));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "domain: [%g, %g] x [%g, %g] x [%g, %g] m, %" PetscInt_FMT " x %" PetscInt_FMT " x %" PetscInt_FMT " cells of %g x %g x %g m, %d x %d x %d ranks, periodic along %s%s%s%s, particles outside: %s\n", (double)dom->lo[0], (double)dom->hi[0], (double)dom->lo[1], (double)dom->hi[1], (double)dom->lo[2], (double)dom->hi[2], dom->n[0], dom->n[1], dom->n[2], (double)dom->cell[0], (double)dom->cell[1], (double)dom->cell[2], dom->P[0], dom->P[1], dom->P[2], dom->periodic[0] ? "x" : "", dom->periodic[1] ? "y" : "", dom->periodic[2] ? "z" : "", dom->periodic[0] || dom->periodic[1] || dom->periodic[2] ? "" : "none", OutsidePolicies[dom->outside]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -173,7 +185,8 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
-    const PetscReal *x = &f.x[3 * i];
+    PetscReal *x = &f.x[3 * i];
+    DomainWrap(dom, x);
     if (DomainInside(dom, x)) {
       f.rank[i] = DomainOwner(dom, x);
     } else {

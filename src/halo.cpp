@@ -19,7 +19,22 @@ PetscErrorCode HaloDestroy(Halo *halo)
   PetscCall(PetscSFDestroy(&halo->sf));
   if (halo->unit != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->unit));
   PetscCall(PetscFree4(halo->state, halo->m, halo->kind, halo->gid));
+  PetscCall(PetscFree2(halo->image, halo->shift));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Shift codes: sum over d of (s_d + 1) 3^d for a shift of s_d periods along d; NO_SHIFT is none.
+#define NO_SHIFT 13
+static void ShiftOf(const Domain *dom, PetscInt code, PetscReal shift[3])
+{
+  for (PetscInt d = 0; d < 3; d++, code /= 3) shift[d] = (code % 3 - 1) * (dom->hi[d] - dom->lo[d]);
+}
+
+// The ghosts that are periodic images get their shift added after each broadcast.
+static void HaloShiftImages(Halo *halo)
+{
+  for (PetscInt k = 0; k < halo->nimage; k++)
+    for (PetscInt d = 0; d < 3; d++) halo->state[STATE_DOF * halo->image[k] + d] += halo->shift[3 * k + d];
 }
 
 // Box of the process at coordinates p (one along each direction).
@@ -47,34 +62,52 @@ PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(DMSwarmGetLocalSize(sw, &nown));
 
-  // Every (destination rank, owned particle) pair with the particle within the halo width of
-  // the destination's box; only processes whose cells the width reaches are tried.
-  std::vector<std::pair<PetscMPIInt, PetscInt>> pairs;
+  // Every (destination rank, owned particle, shift) with the particle's image within the halo
+  // width of the destination's box; only processes whose cells the width reaches are tried, and
+  // only the images across a periodic seam the particle is within the width of.
+  struct Send {
+    PetscMPIInt rank;
+    PetscInt    i, code;
+  };
+  std::vector<Send> pairs;
   for (PetscInt i = 0; i < nown; i++) {
-    const PetscReal *x = &u[STATE_DOF * i];
-    PetscInt         plo[3], phi[3], p[3];
+    const PetscReal *x0 = &u[STATE_DOF * i];
+    PetscInt         smin[3], smax[3], s[3];
     for (PetscInt d = 0; d < 3; d++) {
-      plo[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] - halo->width)];
-      phi[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] + halo->width)];
+      smin[d] = dom->periodic[d] && dom->hi[d] - x0[d] < halo->width ? -1 : 0; // image one period down
+      smax[d] = dom->periodic[d] && x0[d] - dom->lo[d] < halo->width ? 1 : 0;  // one period up
     }
-    for (p[2] = plo[2]; p[2] <= phi[2]; p[2]++)
-      for (p[1] = plo[1]; p[1] <= phi[1]; p[1]++)
-        for (p[0] = plo[0]; p[0] <= phi[0]; p[0]++) {
-          const PetscMPIInt q = (PetscMPIInt)(p[0] + dom->P[0] * (p[1] + dom->P[1] * p[2]));
-          PetscReal         lo[3], hi[3];
-          if (q == rank) continue;
-          ProcBox(dom, p, lo, hi);
-          if (HaloBoxDistance2(lo, hi, x) <= w2) pairs.push_back({q, i});
+    for (s[2] = smin[2]; s[2] <= smax[2]; s[2]++)
+      for (s[1] = smin[1]; s[1] <= smax[1]; s[1]++)
+        for (s[0] = smin[0]; s[0] <= smax[0]; s[0]++) {
+          const PetscInt code = (s[0] + 1) + 3 * (s[1] + 1) + 9 * (s[2] + 1);
+          PetscReal      x[3], shift[3];
+          PetscInt       plo[3], phi[3], p[3];
+          ShiftOf(dom, code, shift);
+          for (PetscInt d = 0; d < 3; d++) {
+            x[d]   = x0[d] + shift[d];
+            plo[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] - halo->width)];
+            phi[d] = dom->proc_of[d][DomainCellIndex(dom, d, x[d] + halo->width)];
+          }
+          for (p[2] = plo[2]; p[2] <= phi[2]; p[2]++)
+            for (p[1] = plo[1]; p[1] <= phi[1]; p[1]++)
+              for (p[0] = plo[0]; p[0] <= phi[0]; p[0]++) {
+                const PetscMPIInt q = (PetscMPIInt)(p[0] + dom->P[0] * (p[1] + dom->P[1] * p[2]));
+                PetscReal         lo[3], hi[3];
+                if (q == rank && code == NO_SHIFT) continue;
+                ProcBox(dom, p, lo, hi);
+                if (HaloBoxDistance2(lo, hi, x) <= w2) pairs.push_back({q, i, code});
+              }
         }
   }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Send &a, const Send &b) { return a.rank < b.rank; });
 
   // Tell each destination how many particles it gets and where they start in our send list.
   std::vector<PetscMPIInt> toranks;
   std::vector<PetscInt>    todata; // (count, offset) per destination
   for (size_t k = 0; k < pairs.size(); k++) {
-    if (k == 0 || pairs[k].first != pairs[k - 1].first) {
-      toranks.push_back(pairs[k].first);
+    if (k == 0 || pairs[k].rank != pairs[k - 1].rank) {
+      toranks.push_back(pairs[k].rank);
       todata.push_back(0);
       todata.push_back((PetscInt)k);
       nto++;
@@ -94,7 +127,7 @@ PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u
   PetscInt    *sendidx, *rootidx;
   PetscCall(PetscMalloc1(nghost, &remote0));
   PetscCall(PetscMalloc1(nghost, &remote));
-  PetscCall(PetscMalloc2((PetscInt)pairs.size(), &sendidx, nghost, &rootidx));
+  PetscCall(PetscMalloc2(2 * (PetscInt)pairs.size(), &sendidx, 2 * nghost, &rootidx)); // (index, shift code) pairs
   for (PetscInt s = 0, g = 0; s < nfrom; s++) {
     const PetscInt k = src[s];
     for (PetscInt j = 0; j < fromdata[2 * k]; j++, g++) {
@@ -104,18 +137,36 @@ PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u
   }
   PetscCall(PetscFree(fromranks));
   PetscCall(PetscFree(fromdata));
-  for (size_t k = 0; k < pairs.size(); k++) sendidx[k] = pairs[k].second;
+  for (size_t k = 0; k < pairs.size(); k++) {
+    sendidx[2 * k]     = pairs[k].i;
+    sendidx[2 * k + 1] = pairs[k].code;
+  }
   PetscSF sf0;
   PetscCall(PetscSFCreate(comm, &sf0));
   PetscCall(PetscSFSetGraph(sf0, (PetscInt)pairs.size(), nghost, NULL, PETSC_COPY_VALUES, remote0, PETSC_COPY_VALUES));
-  PetscCall(PetscSFBcastBegin(sf0, MPIU_INT, sendidx, rootidx, MPI_REPLACE));
-  PetscCall(PetscSFBcastEnd(sf0, MPIU_INT, sendidx, rootidx, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(sf0, MPIU_2INT, sendidx, rootidx, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(sf0, MPIU_2INT, sendidx, rootidx, MPI_REPLACE));
   PetscCall(PetscSFDestroy(&sf0));
+
+  // The images among the ghosts, and their shifts.
+  PetscInt nimage = 0;
+  for (PetscInt g = 0; g < nghost; g++) nimage += rootidx[2 * g + 1] != NO_SHIFT;
+  if (nimage > halo->image_cap) {
+    PetscCall(PetscFree2(halo->image, halo->shift));
+    halo->image_cap = (PetscInt)(1.2 * nimage) + 16;
+    PetscCall(PetscMalloc2(halo->image_cap, &halo->image, 3 * halo->image_cap, &halo->shift));
+  }
+  halo->nimage = 0;
+  for (PetscInt g = 0; g < nghost; g++)
+    if (rootidx[2 * g + 1] != NO_SHIFT) {
+      halo->image[halo->nimage] = g;
+      ShiftOf(dom, rootidx[2 * g + 1], &halo->shift[3 * halo->nimage++]);
+    }
 
   // The SF used in every RHS: roots are owned particles, leaves are ghost slots.
   for (PetscInt g = 0; g < nghost; g++) {
     remote[g].rank  = remote0[g].rank;
-    remote[g].index = rootidx[g];
+    remote[g].index = rootidx[2 * g];
   }
   PetscCall(PetscFree(remote0));
   PetscCall(PetscFree2(sendidx, rootidx));
@@ -141,6 +192,7 @@ PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u
   PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT, kind, halo->kind, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT64, gid, halo->gid, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  HaloShiftImages(halo);
   PetscCall(DMSwarmRestoreField(sw, FIELD_M, NULL, NULL, (void **)&m));
   PetscCall(DMSwarmRestoreField(sw, FIELD_KIND, NULL, NULL, (void **)&kind));
   PetscCall(DMSwarmRestoreField(sw, FIELD_GID, NULL, NULL, (void **)&gid));
@@ -160,6 +212,7 @@ PetscErrorCode HaloUpdateEnd(Halo *halo, const PetscReal u[])
 {
   PetscFunctionBeginUser;
   PetscCall(PetscSFBcastEnd(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
+  HaloShiftImages(halo);
   PetscCall(PetscLogEventEnd(SPH_Halo, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -15,9 +15,12 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
 }
 
 // The law's position, velocity and acceleration of owned moving-wall particle i at time t.
+// Along a periodic direction, the image next to the particle's position at the last rebuild:
+// positions are wrapped only at rebuilds.
 static inline void MovingWall(const Sim *sim, PetscInt i, PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3])
 {
   MotionEvaluate(&sim->geo.obj[sim->own_group[i]].motion, &sim->own_x0[3 * i], t, x, v, a);
+  DomainNearestImage(&sim->dom, &sim->xref[3 * i], x);
 }
 
 PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)

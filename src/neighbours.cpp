@@ -11,8 +11,9 @@ PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, PetscInt split
   cl->ncell = 1;
   for (PetscInt d = 0; d < 3; d++) {
     cl->size[d] = dom->cell[d] / split;
-    cl->lo[d]   = PetscMax(0, dom->own_lo[d] - layers) * split;
-    cl->n[d]    = PetscMin(dom->n[d], dom->own_hi[d] + layers) * split - cl->lo[d];
+    // Along a periodic direction the grid goes on past the box, for the ghost images.
+    cl->lo[d] = (dom->periodic[d] ? dom->own_lo[d] - layers : PetscMax(0, dom->own_lo[d] - layers)) * split;
+    cl->n[d]  = (dom->periodic[d] ? dom->own_hi[d] + layers : PetscMin(dom->n[d], dom->own_hi[d] + layers)) * split - cl->lo[d];
     cl->ncell *= cl->n[d];
   }
   PetscCall(PetscMalloc1(cl->ncell + 1, &cl->start));
@@ -45,9 +46,10 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
     const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
     PetscInt         c[3];
     for (PetscInt d = 0; d < 3; d++) {
-      // The sub-cell, clamped to the global grid (as DomainCellIndex) and then to the local one.
+      // The sub-cell, clamped to the global grid (as DomainCellIndex; not along a periodic
+      // direction) and then to the local one.
       PetscInt g = (PetscInt)std::floor((x[d] - dom->lo[d]) / cl->size[d]);
-      g          = PetscMin(PetscMax(g, 0), dom->n[d] * cl->split - 1);
+      if (!dom->periodic[d]) g = PetscMin(PetscMax(g, 0), dom->n[d] * cl->split - 1);
       c[d]       = PetscMin(PetscMax(g - cl->lo[d], 0), cl->n[d] - 1);
     }
     cl->cellof[i] = (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];

@@ -80,13 +80,22 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->h    = sim->hfac * sim->geo.dp;
   sim->skin = skin * sim->h;
   PetscCall(PhysicsSetFromOptions(&sim->ph, sim->h, sim->geo.Hmax));
-  if (!dom_set) {
+  PetscCall(DomainSetFromOptions(sim->comm, &sim->dom));
+  const PetscBool *per = sim->dom.periodic;
+  if (!dom_set) { // along a periodic direction the particles' box is the period
     const PetscReal *b = sim->geo.bbox, pad = sim->ph.kernel.support;
     for (PetscInt d = 0; d < 3; d++) {
-      dom[d]     = b[d] - pad;
-      dom[d + 3] = b[d + 3] + pad;
+      dom[d]     = b[d] - (per[d] ? 0 : pad);
+      dom[d + 3] = b[d + 3] + (per[d] ? 0 : pad);
     }
-    dom[5] += b[5] - b[2]; // room for splashes above an open tank
+    if (!per[2]) dom[5] += b[5] - b[2]; // room for splashes above an open tank
+  }
+  for (PetscInt d = 0; d < 3; d++) {
+    if (!per[d]) continue;
+    // The lattice must continue across the seam, and a particle must not see two images of another.
+    const PetscReal L = dom[d + 3] - dom[d], cells = L / sim->geo.dp, width = sim->ph.kernel.support + sim->skin;
+    PetscCheck(std::fabs(cells - std::round(cells)) < 1e-6 * cells, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_periodic %c: the period %g m is not a whole number of particle spacings dp = %g m (%g)", (char)('x' + d), (double)L, (double)sim->geo.dp, (double)cells);
+    PetscCheck(L >= 2 * width, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_periodic %c: the period %g m must be at least twice the halo width (kernel support + skin) %g m", (char)('x' + d), (double)L, (double)width);
   }
   PetscCall(GeometryCheckDomain(sim->comm, &sim->geo, dom, dom + 3));
   PetscCall(DomainCreate(sim->comm, dom, dom + 3, sim->ph.kernel.support, &sim->dom));

@@ -25,6 +25,10 @@ foreach(np 1 2 3 4)
 endforeach()
 sph_mpi_test(halo_boxes_np4 4 $<TARGET_FILE:test_halo> -da_processors_x 2 -da_processors_y 2 -da_processors_z 1)
 sph_mpi_test(halo_zslabs_np3 3 $<TARGET_FILE:test_halo> -da_processors_x 1 -da_processors_y 1 -da_processors_z 3)
+# Periodic directions: the images across the seams, on one rank (its own images) and several.
+sph_mpi_test(halo_periodic_xyz_np1 1 $<TARGET_FILE:test_halo> -sph_periodic xyz)
+sph_mpi_test(halo_periodic_x_np3 3 $<TARGET_FILE:test_halo> -sph_periodic x)
+sph_mpi_test(halo_periodic_xz_boxes_np4 4 $<TARGET_FILE:test_halo> -sph_periodic xz -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
 
 # RHS and a 300-step dam break against the 1-rank run; conservation across migrations.
 # A low, wide column that spans the rank borders of every layout.

@@ -28,3 +28,33 @@ sph_physics_error(negative_nu "-sph_nu -1[.]? must not be negative" -sph_nu -1)
 sph_physics_error(negative_delta "-sph_delta -0.1 must not be negative" -sph_delta -0.1)
 sph_physics_error(unknown_kernel "Unknown.*-sph_kernel|-sph_kernel.*gaussian" -sph_kernel gaussian)
 sph_physics_error(unknown_delta_sph "Unknown.*-sph_delta_sph|-sph_delta_sph.*colagrossi" -sph_delta_sph colagrossi)
+
+# Periodic boundaries: the RHS and 100 steps of the Couette flow (periodic along x and y, the
+# plate moving at 0.01 m/s, 20 dp in 100 steps, across the seam and the ranks; random fluid
+# speeds up to 5e-4 m/s) on 2 and 3 ranks split along x (the images cross ranks, the moving
+# plate's particles change rank) equal the 1-rank run bitwise.
+set(PERIODIC_RUN -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -ts_max_steps 100 -sph_output_interval 0 -test_speed 5e-4 -top_velocity 0.01,0,0 -sph_c0 0.1)
+sph_mpi_test(physics_parallel_periodic_np2 2 $<TARGET_FILE:test_parallel> ${PERIODIC_RUN} -test_dir physics_parallel_periodic_np2 -da_processors_x 2 -da_processors_y 1 -da_processors_z 1)
+# On 3 ranks along x the flume is 24 dp long, so that each rank holds at least 2 cells.
+set(COUETTE_LONG -bottom_box 0,0,-1.25e-4,1.2e-3,4e-4,2.5e-5 -top_box 0,0,9.75e-4,1.2e-3,4e-4,1.125e-3 -water_box 0,0,2.5e-5,1.2e-3,4e-4,9.75e-4)
+sph_mpi_test(physics_parallel_periodic_np3 3 $<TARGET_FILE:test_parallel> ${PERIODIC_RUN} ${COUETTE_LONG} -test_dir physics_parallel_periodic_np3 -da_processors_x 3 -da_processors_y 1 -da_processors_z 1)
+
+# Laminar viscosity against the analytic channel flows, periodic along the flow, on 1 and 3
+# ranks: the steady profile within 2 % of u_max (Poiseuille) or of the plate's speed (Couette)
+# at t = 1 s (the transient has decayed to 5e-5 of itself).
+foreach(np 1 3)
+  sph_mpi_test(physics_poiseuille_run_np${np} ${np} $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/poiseuille.opts -sph_output_interval 0 -sph_monitor 0 -sph_output_dir poiseuille_np${np})
+  set_tests_properties(physics_poiseuille_run_np${np} PROPERTIES FIXTURES_SETUP poiseuille_np${np})
+  add_test(NAME physics_poiseuille_np${np} COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate.py profile poiseuille_np${np} --flow poiseuille --d 1e-3 --dp 5e-5 --nu 1e-6 --F 1e-4 --plot poiseuille_np${np}/profile.png)
+  set_tests_properties(physics_poiseuille_np${np} PROPERTIES FIXTURES_REQUIRED poiseuille_np${np})
+  sph_mpi_test(physics_couette_run_np${np} ${np} $<TARGET_FILE:sph> -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -sph_output_interval 0 -sph_monitor 0 -sph_output_dir couette_np${np})
+  set_tests_properties(physics_couette_run_np${np} PROPERTIES FIXTURES_SETUP couette_np${np})
+  add_test(NAME physics_couette_np${np} COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate.py profile couette_np${np} --flow couette --d 1e-3 --dp 5e-5 --U 1e-4 --plot couette_np${np}/profile.png)
+  set_tests_properties(physics_couette_np${np} PROPERTIES FIXTURES_REQUIRED couette_np${np})
+endforeach()
+
+# Bad periodic setups stop the run with a message naming the option.
+sph_physics_error(periodic_letter "-sph_periodic xq: use the letters x, y and z" -sph_periodic xq)
+set(COUETTE_NARROW -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -bottom_box 0,0,-1.25e-4,2e-4,4e-4,2.5e-5 -top_box 0,0,9.75e-4,2e-4,4e-4,1.125e-3 -water_box 0,0,2.5e-5,2e-4,4e-4,9.75e-4)
+sph_physics_error(periodic_short "-sph_periodic x: the period 0.0002 m must be at least twice the halo width" ${COUETTE_NARROW})
+sph_physics_error(periodic_fraction "-sph_periodic x: the period 0.00042 m is not a whole number of particle spacings" -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -sph_domain 0,0,-2e-4,4.2e-4,4e-4,1.2e-3)

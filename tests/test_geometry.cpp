@@ -76,6 +76,7 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
     lo[d] = geo->bbox[d] - geo->dp;
     hi[d] = geo->bbox[d + 3] + geo->dp;
   }
+  PetscCall(DomainSetFromOptions(comm, &dom));
   PetscCall(DomainCreate(comm, lo, hi, 2.4 * geo->dp, &dom));
   PetscCall(ParticlesCreate(comm, &sw));
   PetscCall(GeometryCreateParticles(geo, &ph, &dom, sw));

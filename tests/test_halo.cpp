@@ -1,8 +1,9 @@
-// Halo and neighbour search against brute force on random particles, on any number of ranks
-// and any -da_processors_* layout:
-//  - each rank's ghosts are exactly the other ranks' particles within the halo width of its box;
+// Halo and neighbour search against brute force on random particles, on any number of ranks,
+// any -da_processors_* layout and any -sph_periodic directions:
+//  - each rank's ghosts are exactly the other ranks' particles, and the periodic images of all
+//    particles, within the halo width of its box, at the right positions;
 //  - each owned particle's neighbours from the cell list (owned + ghosts) are exactly those
-//    within the kernel support among all particles.
+//    within the kernel support among all particles (nearest periodic image).
 #include "sph/halo.h"
 #include "sph/neighbours.h"
 #include <algorithm>
@@ -30,6 +31,7 @@ int main(int argc, char **argv)
     for (PetscInt d = 0; d < 3; d++) X[3 * i + d] = lo[d] + U01(gen) * (hi[d] - lo[d]);
 
   Domain dom;
+  PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, &dom));
   PetscCall(DomainCreate(PETSC_COMM_WORLD, lo, hi, radius, &dom));
   DM sw;
   PetscCall(ParticlesCreate(PETSC_COMM_WORLD, &sw));
@@ -52,15 +54,25 @@ int main(int argc, char **argv)
   Halo halo;
   PetscCall(HaloCreate(&halo, radius + skin));
   PetscCall(HaloBuild(&halo, &dom, sw, u.data()));
-  // Ghosts against brute force.
-  std::vector<PetscInt64> want, got(halo.gid, halo.gid + halo.n);
+  // Ghosts against brute force: every (particle, shift by whole periods) image within the
+  // width of the box, but the rank's own particles unshifted.
+  const PetscInt nshift[3] = {dom.periodic[0] ? 3 : 1, dom.periodic[1] ? 3 : 1, dom.periodic[2] ? 3 : 1};
+  std::vector<std::vector<PetscReal>> want, got;
   for (PetscInt i = 0; i < N; i++)
-    if (DomainOwner(&dom, &X[3 * i]) != rank && HaloBoxDistance2(dom.box_lo, dom.box_hi, &X[3 * i]) <= halo.width * halo.width) want.push_back(i);
+    for (PetscInt a = 0; a < nshift[0]; a++)
+      for (PetscInt b = 0; b < nshift[1]; b++)
+        for (PetscInt c = 0; c < nshift[2]; c++) {
+          const PetscInt s[3] = {nshift[0] == 3 ? a - 1 : 0, nshift[1] == 3 ? b - 1 : 0, nshift[2] == 3 ? c - 1 : 0};
+          PetscReal      y[3];
+          for (PetscInt d = 0; d < 3; d++) y[d] = X[3 * i + d] + s[d] * (hi[d] - lo[d]);
+          const PetscBool own = (PetscBool)(DomainOwner(&dom, &X[3 * i]) == rank && !s[0] && !s[1] && !s[2]);
+          if (!own && HaloBoxDistance2(dom.box_lo, dom.box_hi, y) <= halo.width * halo.width) want.push_back({(PetscReal)i, y[0], y[1], y[2]});
+        }
+  for (PetscInt g = 0; g < halo.n; g++) got.push_back({(PetscReal)halo.gid[g], halo.state[STATE_DOF * g], halo.state[STATE_DOF * g + 1], halo.state[STATE_DOF * g + 2]});
+  std::sort(want.begin(), want.end());
   std::sort(got.begin(), got.end());
-  if (got != want) bad_halo++;
-  for (PetscInt g = 0; g < halo.n; g++) // the ghost's state is the owner's
-    for (PetscInt d = 0; d < 3; d++)
-      if (halo.state[STATE_DOF * g + d] != X[3 * halo.gid[g] + d]) bad_halo++;
+  if (got != want) bad_halo++; // ids and positions, the images' shifts included
+  PetscInt nimage = halo.nimage;
 
   // Neighbours against brute force.
   CellList        cl;
@@ -76,18 +88,22 @@ int main(int argc, char **argv)
       CellListForNeighbours(&cl, s, c, radius * radius, [&](PetscInt t, const PetscReal *, PetscReal) { a.push_back(cl.gs[t]); });
       for (PetscInt j = 0; j < N; j++) {
         PetscReal r2 = 0;
-        for (PetscInt d = 0; d < 3; d++) r2 += (X[3 * gi + d] - X[3 * j + d]) * (X[3 * gi + d] - X[3 * j + d]);
+        for (PetscInt d = 0; d < 3; d++) {
+          PetscReal e = X[3 * gi + d] - X[3 * j + d];
+          if (dom.periodic[d]) e -= (hi[d] - lo[d]) * std::round(e / (hi[d] - lo[d])); // nearest image
+          r2 += e * e;
+        }
         if (j != gi && r2 < radius * radius) b.push_back(j);
       }
       npairs += (PetscInt)b.size();
       std::sort(a.begin(), a.end());
       if (a != b) bad_nb++;
     }
-  PetscInt loc[4] = {bad_halo, bad_nb, halo.n, npairs}, glob[4];
-  PetscCall(MPIU_Allreduce(loc, glob, 4, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  PetscInt loc[5] = {bad_halo, bad_nb, halo.n, npairs, nimage}, glob[5];
+  PetscCall(MPIU_Allreduce(loc, glob, 5, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
   nghost_total = glob[2];
   PetscCall(DomainView(&dom, PETSC_VIEWER_STDOUT_WORLD));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "halo width %g: %" PetscInt_FMT " ghosts in all, ranks whose ghost set differs from brute force: %" PetscInt_FMT "  %s\n", (double)halo.width, nghost_total, glob[0], glob[0] ? "FAIL" : "ok"));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "halo width %g: %" PetscInt_FMT " ghosts in all (%" PetscInt_FMT " periodic images), ranks whose ghost set differs from brute force: %" PetscInt_FMT "  %s\n", (double)halo.width, nghost_total, glob[4], glob[0], glob[0] ? "FAIL" : "ok"));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "neighbours within %g: %" PetscInt_FMT " pairs, particles whose list differs from brute force: %" PetscInt_FMT "  %s\n", (double)radius, glob[3], glob[1], glob[1] ? "FAIL" : "ok"));
   PetscCall(CellListDestroy(&cl));
   PetscCall(HaloDestroy(&halo));

@@ -58,19 +58,21 @@ static void Compare(const std::map<PetscInt64, std::vector<PetscReal>> &a, const
   for (PetscInt q = 0; q < 3; q++) rel[q] = scale[q] > 0 ? diff[q] / scale[q] : diff[q];
 }
 
-// Random velocity, density and displacement drawn from the global id, so every layout gets the same.
+// Random velocity (up to -test_speed, default 0.5 m/s), density and displacement drawn from the
+// global id, so every layout gets the same.
 static PetscErrorCode Perturb(Sim *sim)
 {
-  PetscReal *u;
+  PetscReal *u, speed = 0.5;
 
   PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-test_speed", &speed, NULL));
   PetscCall(VecGetArray(sim->U, &u));
   for (PetscInt i = 0; i < sim->nown; i++) {
     if (sim->own_kind[i] != KIND_FLUID) continue;
     std::mt19937_64                        gen((unsigned long long)sim->own_gid[i] * 7919ULL + 17ULL);
     std::uniform_real_distribution<double> U(-1, 1);
     for (PetscInt d = 0; d < 3; d++) u[STATE_DOF * i + d] += 0.2 * sim->geo.dp * U(gen);
-    for (PetscInt d = 3; d < 6; d++) u[STATE_DOF * i + d] = 0.5 * U(gen);
+    for (PetscInt d = 3; d < 6; d++) u[STATE_DOF * i + d] = speed * U(gen);
     u[STATE_DOF * i + 6] *= 1 + 0.01 * U(gen);
   }
   PetscCall(VecRestoreArray(sim->U, &u));

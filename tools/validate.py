@@ -7,6 +7,7 @@
     validate.py alpha        DIR:ALPHA DIR:ALPHA ... --a A --T T                 (dam-break alpha sweep)
     validate.py waves        DIR --depth H --period T --stroke S --window t1,t2  (piston wave maker)
     validate.py mixing       DIR --omega W --ramp R --axis x,y                   (stirred tank)
+    validate.py profile      DIR --flow poiseuille|couette --d D ...            (channel flows)
 
 DIR is a run's output folder (-sph_output_dir): the checks read its probe CSVs (energy.csv,
 gauge_pressure.csv, gauge_height.csv, front.csv) and snapshots (particles_*.h5). Every check
@@ -520,6 +521,52 @@ def cmd_mixing(a, rep):
 
 
 # ---------------------------------------------------------------------------------------------
+# Channel flows: the steady velocity profile across the channel
+
+
+def cmd_profile(a, rep):
+    t, s = snapshots(a.dir)[-1]
+    fl = s["kind"] == 0
+    z, u = s["position"][fl, 2] - a.z0, s["velocity"][fl, 0]
+    if a.flow == "poiseuille":
+        if a.nu is None or a.F is None:
+            raise InputError("--flow poiseuille needs --nu and --F")
+        exact = lambda zz: a.F / (2 * a.nu) * zz * (a.d - zz)
+        scale, what = a.F * a.d**2 / (8 * a.nu), "u_max = F d^2/(8 nu)"
+    else:
+        if a.U is None:
+            raise InputError("--flow couette needs --U")
+        exact = lambda zz: a.U * zz / a.d
+        scale, what = a.U, "the plate's speed U"
+    # Mean over each layer of particles (the flow is along x; the layers are z = const).
+    layer = np.round(z / a.dp).astype(int)
+    zs, us = [], []
+    for k in np.unique(layer):
+        m = layer == k
+        zs.append(z[m].mean())
+        us.append(u[m].mean())
+    zs, us = np.array(zs), np.array(us)
+    err = (us - exact(zs)) / scale
+    k = int(np.argmax(abs(err)))
+    rep.info(f"t = {t:g} s, {fl.sum()} fluid particles in {len(zs)} layers; {what} = {scale:.4g} m/s")
+    rep.info(f"spread within the layers: RMS of u - layer mean = {np.sqrt(np.mean((u - np.interp(z, zs, us))**2)) / scale:.2e} of it")
+    rep.check("profile", np.max(abs(err)) <= a.tol, f"largest |u_layer - u_exact| = {abs(err[k]):.4f} of {what} (at z = {zs[k]:.4g} m; mean error {err.mean():+.4f}), tolerance {a.tol:g}")
+    if a.plot:
+        plt = pyplot()
+        fig, ax1 = plt.subplots(figsize=(6.4, 4.0))
+        zz = np.linspace(0, a.d, 200)
+        ax1.plot(exact(zz) / scale, zz / a.d, "k-", label="analytic")
+        ax1.plot(u / scale, z / a.d, ".", ms=2, alpha=0.3, label="sph: particles")
+        ax1.plot(us / scale, zs / a.d, "o", mfc="none", label="sph: layer means")
+        ax1.set_xlabel(f"u / ({what.split(' =')[0]})")
+        ax1.set_ylabel("z / d")
+        ax1.set_title(a.title or f"{a.flow.capitalize()} flow at t = {t:g} s")
+        ax1.grid(alpha=0.3)
+        ax1.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
 
 
 def main(argv):
@@ -579,13 +626,24 @@ def main(argv):
     sp.add_argument("--ramp", type=float, default=0.0, help="stirrer ramp time [s] (default 0)")
     sp.add_argument("--axis", required=True, help="x,y of the stirrer's vertical axis [m]")
 
+    sp = sub.add_parser("profile", help="channel flow: the steady profile u(z) against the analytic one")
+    common(sp)
+    sp.add_argument("--flow", choices=["poiseuille", "couette"], required=True)
+    sp.add_argument("--d", type=float, required=True, help="distance between the plates (their first wall-particle layers) [m]")
+    sp.add_argument("--z0", type=float, default=0.0, help="z of the lower plate [m] (default 0)")
+    sp.add_argument("--dp", type=float, required=True, help="particle spacing [m] (the layers of the profile)")
+    sp.add_argument("--nu", type=float, help="kinematic viscosity [m^2/s] (poiseuille)")
+    sp.add_argument("--F", type=float, help="driving body force [m/s^2] (poiseuille)")
+    sp.add_argument("--U", type=float, help="speed of the upper plate [m/s] (couette)")
+    sp.add_argument("--tol", type=float, default=0.02, help="largest error in units of u_max (poiseuille) or U (couette) (default 0.02)")
+
     a = p.parse_args(argv)
     rep = Report([s for s in a.report_only.split(",") if s])
     label = a.cmd if not getattr(a, "dir", None) else f"{a.cmd} {a.dir}"
     print(f"validate.py {label}:")
     try:
         {"energy": cmd_energy, "still-water": cmd_still_water, "central": cmd_central, "alpha": cmd_alpha,
-         "waves": cmd_waves, "mixing": cmd_mixing}[a.cmd](a, rep)
+         "waves": cmd_waves, "mixing": cmd_mixing, "profile": cmd_profile}[a.cmd](a, rep)
     except (InputError, OSError, KeyError, ValueError) as e:
         print(f"validate.py: error: {e}")
         return 2

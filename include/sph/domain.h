@@ -25,9 +25,12 @@ typedef struct {
   PetscReal   balance;       // -sph_balance: imbalance that triggers a new decomposition (0: never)
   PetscReal   wall_weight;   // -sph_balance_wall_weight: a fixed wall particle's share of work
   PetscInt    rebalances;    // new decompositions so far
+  PetscBool   periodic[3];   // -sph_periodic: the box is one period along these directions
 } Domain;
 
-// Builds the DMDA over [lo, hi] with cells >= cellmin; reads -da_processors_* and -sph_outside.
+// Reads -sph_outside, -sph_balance* and -sph_periodic into a zeroed dom.
+PetscErrorCode DomainSetFromOptions(MPI_Comm comm, Domain *dom);
+// Builds the DMDA over [lo, hi] with cells >= cellmin (after DomainSetFromOptions); reads -da_processors_*.
 PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom);
 PetscErrorCode DomainDestroy(Domain *dom);
 PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer);
@@ -37,6 +40,27 @@ static inline PetscInt DomainCellIndex(const Domain *dom, PetscInt d, PetscReal 
 {
   PetscInt i = (PetscInt)std::floor((x - dom->lo[d]) / dom->cell[d]);
   return i < 0 ? 0 : (i >= dom->n[d] ? dom->n[d] - 1 : i);
+}
+// x brought into [lo, hi) along the periodic directions (positions drift past the box between
+// rebuilds: they are wrapped only at migration, so ghost images stay consistent in between).
+static inline void DomainWrap(const Domain *dom, PetscReal x[3])
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (dom->periodic[d]) {
+      const PetscReal L = dom->hi[d] - dom->lo[d];
+      PetscReal       y = dom->lo[d] + std::fmod(x[d] - dom->lo[d], L);
+      if (y < dom->lo[d]) y += L;
+      x[d] = y < dom->hi[d] ? y : dom->lo[d]; // y == hi only by round-off: hi is lo
+    }
+}
+// The periodic image of x nearest to xref (x unchanged along non-periodic directions).
+static inline void DomainNearestImage(const Domain *dom, const PetscReal xref[3], PetscReal x[3])
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (dom->periodic[d]) {
+      const PetscReal L = dom->hi[d] - dom->lo[d];
+      x[d] -= L * std::round((x[d] - xref[d]) / L);
+    }
 }
 static inline PetscBool DomainInside(const Domain *dom, const PetscReal x[3])
 {
@@ -59,6 +83,6 @@ PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kin
 // equal shares (the seed's "dynamic domain sharing"). Particles must be migrated afterwards.
 PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], const PetscInt kind[]);
 
-// Sends every particle to the rank that owns its cell. Particles outside the box are
+// Sends every particle to the rank that owns its cell, after wrapping periodic directions. Particles outside the box are
 // reported (step, time, id, position) and removed or, with -sph_outside error, stop the run.
 PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time);

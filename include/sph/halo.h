@@ -17,6 +17,9 @@ typedef struct {
   PetscReal   *m;        // ghost mass
   PetscInt    *kind;     // ghost kind
   PetscInt64  *gid;      // ghost global ids
+  PetscInt     nimage, image_cap; // ghosts that are periodic images, allocated slots
+  PetscInt    *image;    // their ghost slots
+  PetscReal   *shift;    // and the period added to their position, 3 per image
 } Halo;
 
 PetscErrorCode HaloCreate(Halo *halo, PetscReal width);
@@ -31,8 +34,8 @@ static inline PetscReal HaloBoxDistance2(const PetscReal lo[3], const PetscReal 
   }
   return d2;
 }
-// Finds, for each owned particle, the ranks whose box lies within the halo width, and builds
-// the SF. u: the owned state (STATE_DOF per particle). Also fills the ghosts' m, kind, gid
+// Finds, for each owned particle and each of its periodic images, the ranks whose box lies
+// within the halo width (this rank too, for an image), and builds the SF. u: the owned state (STATE_DOF per particle). Also fills the ghosts' m, kind, gid
 // and state.
 PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, DM sw, const PetscReal u[]);
 // Refreshes the ghosts' state from the owned state u.
