@@ -50,6 +50,15 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(sim->ts));
   PetscCall(TSSPHVerletSetSteps(sim->ts, verlet_steps));
+  // A case file's RK options stay in force when the scheme is switched on the command line
+  // (-ts_type sphverlet): say they are not used, rather than stopping on them as unknown.
+  PetscBool is_rk, has_rk;
+  char      rk_type[64];
+  TSType    type;
+  PetscCall(TSGetType(sim->ts, &type));
+  PetscCall(PetscObjectTypeCompare((PetscObject)sim->ts, TSRK, &is_rk));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-ts_rk_type", rk_type, sizeof(rk_type), &has_rk));
+  if (!is_rk && has_rk) PetscCall(PetscPrintf(sim->comm, "note: -ts_rk_type %s is not used by -ts_type %s\n", rk_type, type));
   PetscCall(TSSetSolution(sim->ts, sim->U));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

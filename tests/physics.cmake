@@ -58,3 +58,6 @@ sph_physics_error(periodic_letter "-sph_periodic xq: use the letters x, y and z"
 set(COUETTE_NARROW -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -bottom_box 0,0,-1.25e-4,2e-4,4e-4,2.5e-5 -top_box 0,0,9.75e-4,2e-4,4e-4,1.125e-3 -water_box 0,0,2.5e-5,2e-4,4e-4,9.75e-4)
 sph_physics_error(periodic_short "-sph_periodic x: the period 0.0002 m must be at least twice the halo width" ${COUETTE_NARROW})
 sph_physics_error(periodic_fraction "-sph_periodic x: the period 0.00042 m is not a whole number of particle spacings" -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -sph_domain 0,0,-2e-4,4.2e-4,4e-4,1.2e-3)
+
+# The Verlet scheme's history of the previous step across the periodic seam and the ranks.
+sph_mpi_test(physics_parallel_periodic_verlet_np3 3 $<TARGET_FILE:test_parallel> ${PERIODIC_RUN} ${COUETTE_LONG} -ts_type sphverlet -test_dir physics_parallel_periodic_verlet_np3 -da_processors_x 3 -da_processors_y 1 -da_processors_z 1)
