@@ -174,12 +174,13 @@ PetscErrorCode CheckpointLoad(Sim *sim, RestartInfo *ri)
   PetscCheck(exists, sim->comm, PETSC_ERR_FILE_OPEN, "-sph_restart %s: cannot read the file", file);
   PetscCall(PetscViewerHDF5Open(sim->comm, file, FILE_MODE_READ, &viewer));
   PetscCall(OutputReadState(sim->sw, viewer));
-  PetscInt  *iv[]     = {&ri->step, &ri->out_count, &ri->removed, &ri->count, &ri->history};
-  const char *inames[] = {"step", "output_count", "removed", "checkpoint", "history"};
-  const PetscInt none  = 0; // an attribute missing from an older checkpoint: no Verlet history
+  PetscInt  *iv[]     = {&ri->step, &ri->out_count, &ri->removed, &ri->count};
+  const char *inames[] = {"step", "output_count", "removed", "checkpoint"};
+  const PetscInt none  = 0; // missing from an older checkpoint: no Verlet history
   PetscReal *rv[]     = {&ri->time, &ri->dt, &ri->amax, &ri->cmax, &ri->mumax, &ri->dt_first, &ri->out_next, &ri->probe_next};
   const char *rnames[] = {"time", "dt", "amax", "cmax", "mumax", "dt_first", "output_next", "probe_next"};
-  for (size_t k = 0; k < sizeof(iv) / sizeof(iv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", inames[k], PETSC_INT, k == 4 ? &none : NULL, iv[k]));
+  for (size_t k = 0; k < sizeof(iv) / sizeof(iv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", inames[k], PETSC_INT, NULL, iv[k]));
+  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "history", PETSC_INT, &none, &ri->history));
   for (size_t k = 0; k < sizeof(rv) / sizeof(rv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", rnames[k], PETSC_REAL, NULL, rv[k]));
   PetscCall(PetscMalloc2(ri->out_count, &ri->snap_times, ri->out_count, &ri->snap_npoints));
   std::vector<PetscReal> npts(ri->out_count);

@@ -28,13 +28,14 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
 {
   TSAdapt   adapt;
   PetscReal theta = 0.5;
-  PetscInt  verlet_steps = 40;
+  PetscInt  verlet_steps = SPH_VERLET_STEPS;
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(sim->comm, NULL, "Time integration options", NULL);
   PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the seed's two-stage Runge-Kutta (-ts_type rk -ts_rk_type theta): 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
   PetscCall(PetscOptionsInt("-sph_verlet_steps", "Verlet scheme (-ts_type sphverlet): a first-order step every this many steps", NULL, verlet_steps, &verlet_steps, NULL));
   PetscOptionsEnd();
+  PetscCheck(verlet_steps >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_verlet_steps %" PetscInt_FMT " must be at least 1", verlet_steps);
   PetscCall(RegisterThetaRK(theta));
   PetscCall(TSRegisterSPHVerlet());
   PetscCall(TSCreate(sim->comm, &sim->ts));
@@ -319,6 +320,26 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// The halo as the run ends, for the scaling model (docs/performance.md): ghosts per rank and
+// the ranks each rank receives them from (the messages of every RHS evaluation).
+static PetscErrorCode SimHaloSummary(Sim *sim)
+{
+  PetscInt           nroot, nbr = 0;
+  const PetscMPIInt *ranks;
+  PetscMPIInt        rank, size;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
+  PetscCall(PetscSFGetRootRanks(sim->halo.sf, &nroot, &ranks, NULL, NULL, NULL));
+  for (PetscInt r = 0; r < nroot; r++) nbr += ranks[r] != rank; // not the periodic images of its own
+  PetscInt sum_loc[2] = {sim->halo.n, sim->nown}, sum[2], max_loc[2] = {sim->halo.n, nbr}, max[2];
+  PetscCall(MPIU_Allreduce(sum_loc, sum, 2, MPIU_INT, MPI_SUM, sim->comm));
+  PetscCall(MPIU_Allreduce(max_loc, max, 2, MPIU_INT, MPI_MAX, sim->comm));
+  PetscCall(PetscPrintf(sim->comm, "halo at the end: %.0f ghosts per rank (%" PetscInt_FMT " at most), %.1f %% of the owned particles, received from %" PetscInt_FMT " ranks at most\n", (double)sum[0] / size, max[0], 100.0 * sum[0] / PetscMax(sum[1], 1), max[1]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode SimRun(Sim *sim)
 {
   PetscReal      t_end, t, dt = 0;
@@ -379,6 +400,7 @@ PetscErrorCode SimRun(Sim *sim)
   getrusage(RUSAGE_SELF, &ru);
   rss = 1024.0 * ru.ru_maxrss;
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  PetscCall(SimHaloSummary(sim));
   PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
   PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));

@@ -32,6 +32,7 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
   PetscCall(VecGetArray(ts->vec_sol, &u));
   PetscCall(VecGetArrayRead(vl->F, &f));
   PetscCall(VecGetArray(vl->prev, &p));
+#pragma omp parallel for schedule(static)
   for (PetscInt b = 0; b < n; b += STATE_DOF) {
     for (PetscInt d = 0; d < 3; d++) u[b + d] += dt * (f[b + d] + 0.5 * dt * f[b + 3 + d]);
     for (PetscInt d = 3; d < STATE_DOF; d++) {
@@ -78,7 +79,7 @@ static PetscErrorCode TSReset_SPHVerlet(TS ts)
 static PetscErrorCode TSSPHVerletSetSteps_SPHVerlet(TS ts, PetscInt n)
 {
   PetscFunctionBeginUser;
-  PetscCheck(n >= 1, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_OUTOFRANGE, "-sph_verlet_steps %" PetscInt_FMT " must be at least 1", n);
+  PetscCheck(n >= 1, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_OUTOFRANGE, "sphverlet: a first-order step every %" PetscInt_FMT " steps: must be at least 1", n);
   ((TS_SPHVerlet *)ts->data)->nsteps = n;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -132,7 +133,7 @@ static PetscErrorCode TSCreate_SPHVerlet(TS ts)
 
   PetscFunctionBeginUser;
   PetscCall(PetscNew(&vl));
-  vl->nsteps               = 40;
+  vl->nsteps               = SPH_VERLET_STEPS;
   ts->data                 = (void *)vl;
   ts->ops->setup           = TSSetUp_SPHVerlet;
   ts->ops->step            = TSStep_SPHVerlet;

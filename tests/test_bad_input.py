@@ -28,6 +28,7 @@ TABLE = [
     ("XSPH above 1", ["-sph_xsph", "2"], r"-sph_xsph 2\.? must be in \[0, 1\]"),
     ("negative c0", ["-sph_c0", "-5"], r"speed of sound c0 = -5\.? must be positive"),
     ("theta out of range", ["-sph_rk_theta", "0.2"], r"-sph_rk_theta 0.2 must be in \[0.5, 1\]"),
+    ("Verlet first-order step interval", ["-ts_type", "sphverlet", "-sph_verlet_steps", "0"], r"-sph_verlet_steps 0 must be at least 1"),
     ("zero skin", ["-sph_skin", "0"], r"-sph_skin 0\.? must be positive"),
     ("domain with 3 values", ["-sph_domain", "0,0,0"], r"-sph_domain takes 6 values, got 3"),
     ("particles outside the domain", ["-sph_domain", "0,0,0,0.1,0.1,0.1"], r"outside -sph_domain"),

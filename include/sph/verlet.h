@@ -12,6 +12,7 @@
 #include <petscts.h>
 
 #define TSSPHVERLET "sphverlet"
+#define SPH_VERLET_STEPS 40 // default of -sph_verlet_steps: DualSPHysics' VerletSteps
 
 PetscErrorCode TSRegisterSPHVerlet(void);
 // A first-order step every n steps (n >= 1; 1: symplectic-Euler-like steps only).
