@@ -50,6 +50,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
   const Physics   *ph   = &sim->ph;
   const PetscInt   nown = sim->nown;
   PetscReal        amax = 0, cmax = 0, mumax = 0;
+  PetscInt64       npairs = 0;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SPH_RHS, 0, 0, 0, 0));
@@ -84,7 +85,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
 
   // One pass over the neighbours of each owned particle: each particle sums its own
   // contributions (a gather: no atomics, and the same order on any number of ranks).
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax)
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax) reduction(+ : npairs)
   for (PetscInt c = 0; c < cl->ncell; c++) {
     const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]);
     const PetscInt R           = cl->reach;
@@ -105,6 +106,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       if (kindi != KIND_WALL || near_active) {
         CellListForNeighbours(cl, s, c, ph->kernel.support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
           if (kindi == KIND_WALL && w->kind[t] == KIND_WALL) return; // fixed walls: no relative motion
+          npairs++;
           const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
           PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(kindi == KIND_FLUID && w->kind[t] == KIND_FLUID), &sum);
         });
@@ -130,6 +132,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
   sim->cmax  = PetscMax(sim->cmax, cmax);
   sim->mumax = PetscMax(sim->mumax, mumax);
   sim->nrhs++;
+  sim->npairs += npairs;
   PetscCall(VecRestoreArrayWrite(F, &f));
   PetscCall(VecRestoreArrayRead(U, &u));
   PetscCall(PetscLogEventEnd(SPH_RHS, 0, 0, 0, 0));

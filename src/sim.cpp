@@ -320,6 +320,14 @@ static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// User + system CPU time of this process, all its threads [s].
+static PetscLogDouble SimCPUTime(void)
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 // The halo as the run ends, for the scaling model (docs/performance.md): ghosts per rank and
 // the ranks each rank receives them from (the messages of every RHS evaluation).
 static PetscErrorCode SimHaloSummary(Sim *sim)
@@ -354,6 +362,8 @@ PetscErrorCode SimRun(Sim *sim)
   PetscCall(TSGetStepNumber(sim->ts, &step));
   step0 = step;
   PetscCall(PetscTime(&w0));
+  const PetscLogDouble cpu0 = SimCPUTime();
+  PetscInt64           pairs0 = sim->npairs, nrhs0 = sim->nrhs;
   sim->mon.w_start = sim->mon.w_last = w0;
   sim->mon.t_start                   = t;
   sim->mon.step_start                = step;
@@ -365,6 +375,8 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(SimComputeRHS(sim, t, sim->U, F));
     PetscCall(VecDestroy(&F));
   }
+  pairs0 = sim->npairs;
+  nrhs0  = sim->nrhs;
   // A checkpoint holds the state before the step's outputs: a restart does them again, as the
   // run it continues did, so snapshots and probes go on without gaps or duplicates.
   if (!restart) PetscCall(OutputClean(sim->comm, &sim->out));
@@ -392,6 +404,7 @@ PetscErrorCode SimRun(Sim *sim)
     }
   }
   PetscCall(PetscTime(&w1));
+  PetscLogDouble cpu = SimCPUTime() - cpu0, cpu_sum;
   PetscInt ntot;
   PetscCall(DMSwarmGetSize(sim->sw, &ntot));
   // Peak resident memory, summed over ranks (bytes per particle: what a larger run will need).
@@ -401,6 +414,12 @@ PetscErrorCode SimRun(Sim *sim)
   rss = 1024.0 * ru.ru_maxrss;
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
   PetscCall(SimHaloSummary(sim));
+  // CPU time next to wall time: on a shared machine it still measures the cost per core.
+  PetscCall(MPIU_Allreduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  PetscInt64 pairs = sim->npairs - pairs0, pairs_sum;
+  PetscCallMPI(MPI_Allreduce(&pairs, &pairs_sum, 1, MPIU_INT64, MPI_SUM, sim->comm));
+  PetscCall(PetscPrintf(sim->comm, "time loop: %.2f s wall, %.2f s CPU summed over ranks and threads, %.3g particle-steps per CPU second; %.1f neighbour pairs per particle and RHS evaluation, %.3g pairs per CPU second\n", w1 - w0, cpu_sum, (double)ntot * (step - step0) / PetscMax(cpu_sum, 1e-9),
+                        (double)pairs_sum / PetscMax((double)ntot * (sim->nrhs - nrhs0), 1), (double)pairs_sum / PetscMax(cpu_sum, 1e-9)));
   PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
   PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));

@@ -48,6 +48,7 @@ typedef struct {
   PetscBool history;       // the swarm's FIELD_PREV holds the Verlet scheme's previous step,
   PetscReal history_dt;    // of this dt (carried through rebuilds and checkpoints)
   PetscInt  nrhs, nrebuild;
+  PetscInt64 npairs;       // neighbour pairs evaluated by the RHS evaluations so far (owned particles)
   Output    out;
   Probes    probes;
   Monitor   mon;
