@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sys/resource.h>
+#ifdef _OPENMP
+  #include <omp.h>
+#endif
 
 static PetscErrorCode RHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx)
 {
@@ -76,11 +79,14 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->dt_fixed = 0;
   sim->cell_split = 1;
   PetscReal skin = 0.4; // in units of h
+  PetscInt  threads = 0;
+  PetscBool threads_set;
   PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
   PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp", NULL, sim->hfac, &sim->hfac, NULL));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
+  PetscCall(PetscOptionsInt("-sph_threads", "OpenMP threads per rank for the pair loop (default: OMP_NUM_THREADS)", NULL, threads, &threads, &threads_set));
   PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = kernel support + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
   PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by the kernel support, and by its height above)", NULL, dom, &nd, &dom_set));
   PetscOptionsEnd();
@@ -88,6 +94,12 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscCheck(sim->cfl > 0 && sim->cfl <= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)sim->cfl);
   PetscCheck(sim->dt_fixed >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dt %g must not be negative", (double)sim->dt_fixed);
   PetscCheck(sim->cell_split >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cell_split %" PetscInt_FMT " must be at least 1", sim->cell_split);
+  PetscCheck(!threads_set || threads >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_threads %" PetscInt_FMT " must be at least 1", threads);
+#ifdef _OPENMP
+  if (threads_set) omp_set_num_threads((int)threads);
+#else
+  PetscCheck(!threads_set || threads == 1, sim->comm, PETSC_ERR_SUP, "-sph_threads %" PetscInt_FMT ": sph was built without OpenMP", threads);
+#endif
   PetscCheck(skin > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be positive", (double)skin);
   PetscCheck(!dom_set || nd == 6, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_domain takes 6 values, got %" PetscInt_FMT, nd);
 
@@ -418,7 +430,13 @@ PetscErrorCode SimRun(Sim *sim)
   PetscCall(MPIU_Allreduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
   PetscInt64 pairs = sim->npairs - pairs0, pairs_sum;
   PetscCallMPI(MPI_Allreduce(&pairs, &pairs_sum, 1, MPIU_INT64, MPI_SUM, sim->comm));
-  PetscCall(PetscPrintf(sim->comm, "time loop: %.2f s wall, %.2f s CPU summed over ranks and threads, %.3g particle-steps per CPU second; %.1f neighbour pairs per particle and RHS evaluation, %.3g pairs per CPU second\n", w1 - w0, cpu_sum, (double)ntot * (step - step0) / PetscMax(cpu_sum, 1e-9),
+  PetscMPIInt nranks;
+  int         nthreads = 1;
+#ifdef _OPENMP
+  nthreads = omp_get_max_threads();
+#endif
+  PetscCallMPI(MPI_Comm_size(sim->comm, &nranks));
+  PetscCall(PetscPrintf(sim->comm, "time loop on %d ranks x %d threads: %.2f s wall, %.2f s CPU summed over ranks and threads, %.3g particle-steps per CPU second; %.1f neighbour pairs per particle and RHS evaluation, %.3g pairs per CPU second\n", nranks, nthreads, w1 - w0, cpu_sum, (double)ntot * (step - step0) / PetscMax(cpu_sum, 1e-9),
                         (double)pairs_sum / PetscMax((double)ntot * (sim->nrhs - nrhs0), 1), (double)pairs_sum / PetscMax(cpu_sum, 1e-9)));
   PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
   PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));

@@ -38,6 +38,8 @@ foreach(np 1 2 3 4)
 endforeach()
 sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
+# OpenMP: 2 threads on 1 rank equal 1 thread bitwise (each particle sums its own pairs).
+sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
 # The same under the Verlet scheme, whose history of the previous step moves with the particles.
 foreach(np 2 3)
   sph_mpi_test(parallel_verlet_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -ts_type sphverlet -test_dir parallel_verlet_np${np})

@@ -1,4 +1,4 @@
-// The same simulation on this communicator and on rank 0 alone must agree:
+// The same simulation on this communicator (with -test_threads n OpenMP threads per rank) and on rank 0 alone (one thread) must agree:
 //  1. the RHS of a perturbed state (random velocities, densities and displacements) on every
 //     owned particle equals the 1-rank RHS;
 //  2. after -ts_max_steps steps from that state (a dam break with migrations) the particle count, the total
@@ -7,6 +7,9 @@
 #include "sph/sim.h"
 #include "sph/log.h"
 #include <map>
+#ifdef _OPENMP
+  #include <omp.h>
+#endif
 #include <random>
 #include <vector>
 
@@ -156,6 +159,15 @@ int main(int argc, char **argv)
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_dir", dir, sizeof(dir), NULL));
+  // -test_threads n: the run on this communicator uses n OpenMP threads per rank, the reference 1.
+  PetscInt  threads = 1;
+  PetscBool threads_set;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-test_threads", &threads, &threads_set));
+#ifdef _OPENMP
+  omp_set_num_threads((int)threads);
+#else
+  PetscCheck(!threads_set || threads == 1, PETSC_COMM_WORLD, PETSC_ERR_SUP, "-test_threads %" PetscInt_FMT ": built without OpenMP", threads);
+#endif
   char pdir[PETSC_MAX_PATH_LEN + 8], sdir[PETSC_MAX_PATH_LEN + 8];
   PetscCall(PetscSNPrintf(pdir, sizeof(pdir), "%s/ranks", dir));
   PetscCall(PetscSNPrintf(sdir, sizeof(sdir), "%s/serial", dir));
@@ -165,12 +177,15 @@ int main(int argc, char **argv)
     PetscCall(PetscOptionsClearValue(NULL, "-da_processors_x"));
     PetscCall(PetscOptionsClearValue(NULL, "-da_processors_y"));
     PetscCall(PetscOptionsClearValue(NULL, "-da_processors_z"));
+#ifdef _OPENMP
+    omp_set_num_threads(1);
+#endif
     PetscCall(RunCase(PETSC_COMM_SELF, sdir, &ser));
     PetscReal rel[3];
     PetscBool ids;
     Compare(ser.rhs, par.rhs, rel, &ids);
     PetscBool ok = (PetscBool)(ids && rel[0] <= 1e-12 && rel[1] <= 1e-12 && rel[2] <= 1e-12);
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "RHS on %d ranks vs 1 rank, max relative difference: dx/dt %.3e, dv/dt %.3e, drho/dt %.3e (%s)  %s\n", size, (double)rel[0], (double)rel[1], (double)rel[2], rel[0] + rel[1] + rel[2] == 0 ? "bitwise equal" : "not bitwise", ok ? "ok" : "FAIL"));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "RHS on %d ranks x %d threads vs 1 rank x 1 thread, max relative difference: dx/dt %.3e, dv/dt %.3e, drho/dt %.3e (%s)  %s\n", size, (int)threads, (double)rel[0], (double)rel[1], (double)rel[2], rel[0] + rel[1] + rel[2] == 0 ? "bitwise equal" : "not bitwise", ok ? "ok" : "FAIL"));
     fails += !ok;
     Compare(ser.state, par.state, rel, &ids);
     ok = (PetscBool)(ids && rel[0] <= 1e-10 && rel[1] <= 1e-10 && rel[2] <= 1e-10);
