@@ -1,6 +1,7 @@
 #include "sph/log.h"
 
 PetscLogEvent SPH_Neighbours, SPH_RHS, SPH_Halo, SPH_HaloBuild, SPH_Migrate, SPH_Output, SPH_Probes;
+PetscLogStage SPH_TimeLoop;
 
 PetscErrorCode SphLogRegister(void)
 {
@@ -15,5 +16,6 @@ PetscErrorCode SphLogRegister(void)
   PetscCall(PetscLogEventRegister("SPHMigrate", cid, &SPH_Migrate));
   PetscCall(PetscLogEventRegister("SPHOutput", cid, &SPH_Output));
   PetscCall(PetscLogEventRegister("SPHProbes", cid, &SPH_Probes));
+  PetscCall(PetscLogStageRegister("SPH time loop", &SPH_TimeLoop));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -394,6 +394,7 @@ PetscErrorCode SimRun(Sim *sim)
   if (!restart) PetscCall(OutputClean(sim->comm, &sim->out));
   PetscCall(ProbesOpen(&sim->probes, sim->comm, restart ? step : -1));
   PetscCall(SimObserve(sim, step, t, PETSC_FALSE));
+  PetscCall(PetscLogStagePush(SPH_TimeLoop));
   while (t < t_end * (1 - 1e-12) && step < max_steps) {
     if (sim->dt_fixed > 0) dt = sim->dt_fixed;
     else PetscCall(SimStableTimeStep(sim, &dt));
@@ -415,6 +416,7 @@ PetscErrorCode SimRun(Sim *sim)
       break;
     }
   }
+  PetscCall(PetscLogStagePop());
   PetscCall(PetscTime(&w1));
   PetscLogDouble cpu = SimCPUTime() - cpu0, cpu_sum;
   PetscInt ntot;
