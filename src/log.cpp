@@ -1,6 +1,6 @@
 #include "sph/log.h"
 
-PetscLogEvent SPH_Neighbours, SPH_RHS, SPH_Halo, SPH_HaloBuild, SPH_Migrate, SPH_Output, SPH_Probes;
+PetscLogEvent SPH_Neighbours, SPH_RHS, SPH_Halo, SPH_HaloBuild, SPH_Migrate, SPH_Rebuild, SPH_Output, SPH_Probes;
 PetscLogStage SPH_TimeLoop;
 
 PetscErrorCode SphLogRegister(void)
@@ -14,6 +14,7 @@ PetscErrorCode SphLogRegister(void)
   PetscCall(PetscLogEventRegister("SPHHaloUpdate", cid, &SPH_Halo));
   PetscCall(PetscLogEventRegister("SPHHaloBuild", cid, &SPH_HaloBuild));
   PetscCall(PetscLogEventRegister("SPHMigrate", cid, &SPH_Migrate));
+  PetscCall(PetscLogEventRegister("SPHRebuild", cid, &SPH_Rebuild));
   PetscCall(PetscLogEventRegister("SPHOutput", cid, &SPH_Output));
   PetscCall(PetscLogEventRegister("SPHProbes", cid, &SPH_Probes));
   PetscCall(PetscLogStageRegister("SPH time loop", &SPH_TimeLoop));

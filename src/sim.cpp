@@ -221,8 +221,9 @@ static PetscErrorCode SortParticles(Sim *sim)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// A new decomposition when the work per rank drifted too far apart (swarm fields current).
-static PetscErrorCode SimBalance(Sim *sim)
+// A new decomposition when the work per rank drifted too far apart (swarm fields current,
+// particles on their owners, so the imbalance is the one the next steps would see).
+static PetscErrorCode SimBalance(Sim *sim, PetscBool *rebalanced)
 {
   ParticleFields f;
   PetscReal      imb;
@@ -233,6 +234,7 @@ static PetscErrorCode SimBalance(Sim *sim)
   const PetscBool rebalance = (PetscBool)(sim->dom.balance > 0 && imb > sim->dom.balance);
   if (rebalance) PetscCall(DomainBalance(&sim->dom, f.n, f.x, f.kind));
   PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  *rebalanced = rebalance;
   if (!rebalance) PetscFunctionReturn(PETSC_SUCCESS);
   // The rank's cells changed: so does its local cell grid.
   const PetscInt layers = sim->cl_layers;
@@ -249,9 +251,12 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscInt       n;
 
   PetscFunctionBeginUser;
+  PetscBool rebalanced;
+  PetscCall(PetscLogEventBegin(SPH_Rebuild, 0, 0, 0, 0));
   PetscCall(SimSyncSwarm(sim));
-  PetscCall(SimBalance(sim));
   PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t));
+  PetscCall(SimBalance(sim, &rebalanced));
+  if (rebalanced) PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t)); // to the new boxes
   PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
   if (n > sim->own_cap) { // grows rarely: when this rank holds more particles than ever before
     PetscCall(PetscFree6(sim->own_gid, sim->own_kind, sim->own_group, sim->own_m, sim->xref, sim->own_x0));
@@ -313,6 +318,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
     PetscCall(TSSetStepNumber(sim->ts, steps));
   }
   if (sim->ts) PetscCall(SimHistoryFromSwarm(sim)); // the particles were reordered
+  PetscCall(PetscLogEventEnd(SPH_Rebuild, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -37,7 +37,7 @@ PETSC_OPTIONS = [
     ("da_processors_y", "<int>", "1 (slabs)", "Ranks along y (see -da_processors_x)"),
     ("da_processors_z", "<int>", "1 (slabs)", "Ranks along z (see -da_processors_x)"),
     ("options_file", "<file>", "(none)", "Read options from this file: one option and its value per line, `#` starts a comment (the cases in cases/ are such files); options after it on the command line override it"),
-    ("log_view", "[:file]", "off", "Print PETSc's performance summary at the end, with sph's events SPHNeighbours, SPHRHS, SPHHaloUpdate, SPHHaloBuild, SPHMigrate, SPHOutput, SPHProbes, and the steps alone in the stage `SPH time loop`; `-log_view :file.txt` writes it to a file"),
+    ("log_view", "[:file]", "off", "Print PETSc's performance summary at the end, with sph's events SPHNeighbours, SPHRHS, SPHHaloUpdate, SPHHaloBuild, SPHMigrate, SPHRebuild, SPHOutput, SPHProbes, and the steps alone in the stage `SPH time loop`; `-log_view :file.txt` writes it to a file"),
     ("help", "", "off", "List the options the run would read, with their current values, and stop before running (with a case's options, it lists what that case reads)"),
     ("options_left", "", "off", "At the end, list the options that were given but never read (sph already stops on those at the start unless -sph_check_options false)"),
 ]
