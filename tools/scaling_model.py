@@ -14,8 +14,8 @@ Model (particles on a lattice of spacing dp, so n particles fill a volume n dp^3
          56 bytes per ghost (x, v, rho)
   per step: RHS evaluations (1 for sphverlet, 2 for RK2), 2 allreductions (time step, checks),
          and 1/k of a rebuild (migration and halo build, every k steps)
-  time: compute n t_p + G t_g per evaluation; halo m alpha + 56 G / beta; reductions
-        2 log2(P) alpha
+  time: compute (n t_p + G t_g) / threads per evaluation; halo m alpha + 56 G / (beta threads);
+        reductions 2 log2(P) alpha; rebuild (not threaded) c n t_p / k
 The defaults are the numbers measured on the development machine (docs/performance.md) and
 typical ones for a cluster's network (alpha, beta: latency and bandwidth per rank).
 """
@@ -35,7 +35,7 @@ ap.add_argument("--tp", type=float, default=2.6e-6, help="CPU seconds per partic
 ap.add_argument("--tg", type=float, default=0.1e-6, help="CPU seconds per ghost and RHS evaluation (cell list, gather)")
 ap.add_argument("--rhs", type=float, default=1, help="RHS evaluations per step")
 ap.add_argument("--alpha", type=float, default=2e-6, help="message latency [s]")
-ap.add_argument("--beta", type=float, default=0.5e9, help="halo bandwidth per rank [bytes/s]")
+ap.add_argument("--beta", type=float, default=0.5e9, help="halo bandwidth per core [bytes/s] (a rank of t threads gets t times this)")
 ap.add_argument("--rebuild-every", type=float, default=15, help="steps between rebuilds (measured: 16 in the CI dam break, 33 early in the finer one)")
 ap.add_argument("--rebuild-cost", type=float, default=0.5, help="a rebuild, in units of one RHS evaluation (measured: 0.5)")
 a = ap.parse_args()
@@ -54,10 +54,12 @@ else:
     shape = f"slab {n / section:.2f} dp thick"
 cores = a.ranks * a.threads
 compute = a.rhs * (n * a.tp + ghosts * a.tg) / a.threads
-halo = a.rhs * (msgs * a.alpha + 56 * ghosts / a.beta)
+halo = a.rhs * (msgs * a.alpha + 56 * ghosts / (a.beta * a.threads))
 reduce = 2 * math.log2(max(a.ranks, 2)) * a.alpha
-rebuild = a.rebuild_cost * n * a.tp / a.threads / a.rebuild_every
-serial = a.rhs * n * a.tp / a.threads  # the same particles' work without any parallel overhead
+rebuild = a.rebuild_cost * n * a.tp / a.rebuild_every  # not threaded (the sort, the migration)
+# The same work on one core, per core: the RHS and the rebuilds of these particles, no ghosts,
+# no messages, the rebuild spread over the threads.
+serial = (a.rhs + a.rebuild_cost / a.rebuild_every) * n * a.tp / a.threads
 step = compute + halo + reduce + rebuild
 print(f"{a.particles:.3g} particles on {a.ranks} ranks x {a.threads} threads = {cores} cores, {a.layout}: {n:.3g} particles per rank ({shape})")
 print(f"halo width {w:.2f} dp: {ghosts:.3g} ghosts per rank ({100 * ghosts / n:.0f} % of its particles), {msgs} messages and {56 * ghosts / 1e6:.2f} MB per RHS evaluation")
