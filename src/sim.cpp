@@ -381,7 +381,6 @@ PetscErrorCode SimRun(Sim *sim)
   step0 = step;
   PetscCall(PetscTime(&w0));
   const PetscLogDouble cpu0 = SimCPUTime();
-  PetscInt64           pairs0 = sim->npairs, nrhs0 = sim->nrhs;
   sim->mon.w_start = sim->mon.w_last = w0;
   sim->mon.t_start                   = t;
   sim->mon.step_start                = step;
@@ -393,8 +392,7 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(SimComputeRHS(sim, t, sim->U, F));
     PetscCall(VecDestroy(&F));
   }
-  pairs0 = sim->npairs;
-  nrhs0  = sim->nrhs;
+  const PetscInt64 pairs0 = sim->npairs, nrhs0 = sim->nrhs; // the steps' pairs only
   // A checkpoint holds the state before the step's outputs: a restart does them again, as the
   // run it continues did, so snapshots and probes go on without gaps or duplicates.
   if (!restart) PetscCall(OutputClean(sim->comm, &sim->out));
