@@ -324,6 +324,18 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode ObjectCheckName(MPI_Comm comm, const char list[], const char name[])
+{
+  size_t len;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscStrlen(name, &len));
+  PetscCheck(len > 0 && len < GEOMETRY_NAME_LEN, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s: object name '%s' must have 1 to %d characters", list, name, GEOMETRY_NAME_LEN - 1);
+  PetscCheck(std::isalpha((unsigned char)name[0]), comm, PETSC_ERR_ARG_WRONG, "%s: object name '%s' must start with a letter (it prefixes the object's options)", list, name);
+  for (size_t c = 0; c < len; c++) PetscCheck(std::isalnum((unsigned char)name[c]) || name[c] == '_', comm, PETSC_ERR_ARG_WRONG, "%s: object name '%s' may hold only letters, digits and '_'", list, name);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 // The default dam break: tank (inner faces [0,6a] x [0,0.4a] x [0,2.5a], open top) and column.
 static void DefaultObjects(Geometry *geo)
 {
@@ -362,11 +374,7 @@ PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, Geometry *geo)
     PetscCheck(n >= 1 && n <= GEOMETRY_MAX_OBJECTS, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_objects lists %s%" PetscInt_FMT " objects: give 1 to %d", n > GEOMETRY_MAX_OBJECTS ? "more than " : "", PetscMin(n, GEOMETRY_MAX_OBJECTS), GEOMETRY_MAX_OBJECTS);
     geo->nobj = n;
     for (PetscInt g = 0; g < n; g++) {
-      size_t len;
-      PetscCall(PetscStrlen(names[g], &len));
-      PetscCheck(len > 0 && len < GEOMETRY_NAME_LEN, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_objects: object name '%s' must have 1 to %d characters", names[g], GEOMETRY_NAME_LEN - 1);
-      PetscCheck(std::isalpha((unsigned char)names[g][0]), comm, PETSC_ERR_ARG_WRONG, "-sph_objects: object name '%s' must start with a letter (it prefixes the object's options)", names[g]);
-      for (size_t c = 0; c < len; c++) PetscCheck(std::isalnum((unsigned char)names[g][c]) || names[g][c] == '_', comm, PETSC_ERR_ARG_WRONG, "-sph_objects: object name '%s' may hold only letters, digits and '_'", names[g]);
+      PetscCall(ObjectCheckName(comm, "-sph_objects", names[g]));
       PetscCall(PetscStrncpy(geo->obj[g].name, names[g], GEOMETRY_NAME_LEN));
       for (PetscInt h = 0; h < g; h++) {
         PetscBool same;

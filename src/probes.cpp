@@ -72,9 +72,7 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const ch
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Opens one CSV on rank 0 with its header; a restart (restart_step >= 0) keeps the rows of the
-// earlier run before that step (a killed run may have written more) and appends.
-static PetscErrorCode ProbeFileOpen(MPI_Comm comm, const char file[], const std::string &header, PetscInt restart_step, FILE **fp)
+PetscErrorCode ProbeFileOpen(MPI_Comm comm, const char file[], const char header[], PetscInt restart_step, FILE **fp)
 {
   PetscMPIInt rank;
   int         err = 0;
@@ -82,7 +80,7 @@ static PetscErrorCode ProbeFileOpen(MPI_Comm comm, const char file[], const std:
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank == 0) {
-    std::string kept = header + "\n", line;
+    std::string kept = std::string(header) + "\n", line;
     if (restart_step >= 0) {
       std::ifstream in(file);
       std::getline(in, line);
@@ -104,13 +102,13 @@ PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
   if (pr->nheight) {
     std::string h = "step,time";
     for (PetscInt g = 0; g < pr->nheight; g++) h += "," + GaugeName("h", &pr->height_xy[2 * g], 2);
-    PetscCall(ProbeFileOpen(comm, pr->f_height.file, h, restart_step, &pr->f_height.fp));
+    PetscCall(ProbeFileOpen(comm, pr->f_height.file, h.c_str(), restart_step, &pr->f_height.fp));
     PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " surface-height gauge(s) (%s method) -> %s\n", pr->nheight, HeightMethods[pr->height_method], pr->f_height.file));
   }
   if (pr->npressure) {
     std::string h = "step,time";
     for (PetscInt g = 0; g < pr->npressure; g++) h += "," + GaugeName("p", &pr->pressure_xyz[3 * g], 3);
-    PetscCall(ProbeFileOpen(comm, pr->f_pressure.file, h, restart_step, &pr->f_pressure.fp));
+    PetscCall(ProbeFileOpen(comm, pr->f_pressure.file, h.c_str(), restart_step, &pr->f_pressure.fp));
     PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " pressure gauge(s) -> %s\n", pr->npressure, pr->f_pressure.file));
   }
   if (pr->energy) {
@@ -120,8 +118,7 @@ PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Writes one row "step,time,v1,v2,..." (rank 0: fp is NULL elsewhere).
-static PetscErrorCode ProbeFileRow(FILE *fp, PetscInt step, PetscReal t, PetscInt nv, const PetscReal v[])
+PetscErrorCode ProbeFileRow(FILE *fp, PetscInt step, PetscReal t, PetscInt nv, const PetscReal v[])
 {
   PetscFunctionBeginUser;
   if (!fp) PetscFunctionReturn(PETSC_SUCCESS);

@@ -100,3 +100,6 @@ PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer);
 // sites in that order, so they do not depend on the rank count. Density is hydrostatic.
 PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, const Domain *dom, DM sw);
 PetscErrorCode GeometryDestroy(Geometry *geo);
+// A name given in option list (e.g. "-sph_objects") that prefixes options: 1 to
+// GEOMETRY_NAME_LEN - 1 letters, digits or '_', starting with a letter.
+PetscErrorCode ObjectCheckName(MPI_Comm comm, const char list[], const char name[]);

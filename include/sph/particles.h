@@ -3,7 +3,8 @@
 #include <petscdmswarm.h>
 #include "sph/compat.h"
 
-enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2 };
+// KIND_INLET: an inlet's buffer particle, moved by the inlet's velocity law (inout.h).
+enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3 };
 
 // Field names in the swarm (also the dataset names in the HDF5 output).
 #define FIELD_X     "position" // 3 reals

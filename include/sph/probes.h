@@ -78,6 +78,12 @@ typedef struct {
   ProbeFile    f_height, f_pressure, f_energy;
 } Probes;
 
+// Opens one CSV on rank 0 with its header; a restart (restart_step >= 0) keeps the rows of the
+// earlier run before that step (a killed run may have written more) and appends.
+PetscErrorCode ProbeFileOpen(MPI_Comm comm, const char file[], const char header[], PetscInt restart_step, FILE **fp);
+// Writes one row "step,time,v1,v2,..." (rank 0: fp is NULL elsewhere).
+PetscErrorCode ProbeFileRow(FILE *fp, PetscInt step, PetscReal t, PetscInt nv, const PetscReal v[]);
+
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const char *dir, Probes *pr);
 // Opens the CSVs when the run starts (not before: bad input must not touch an earlier run's
 // files); restart_step >= 0 keeps the rows before that step.

@@ -1,0 +1,84 @@
+#pragma once
+// Inflow and outflow (docs/model.md, "Inflow and outflow"): named inlets and outlets.
+//   -sph_inlets in1,...   inlet NAME reads
+//       -NAME_box xmin,ymin,zmin,xmax,ymax,zmax  its buffer zone (required), on the lattice
+//       -NAME_velocity U,V,W                     inflow velocity, along x, y or z (required)
+//       -NAME_ramp T                             the velocity grows as (1 - cos(pi t/T))/2 (default 0)
+//   -sph_outlets out1,... outlet NAME reads
+//       -NAME_box xmin,ymin,zmin,xmax,ymax,zmax  fluid particles that enter it are removed (required)
+// Buffer method: the inlet's box is filled with buffer particles (KIND_INLET) on the lattice,
+// moved by the inlet's velocity law like a moving wall (their density follows the continuity
+// equation, as a wall's does). The box face the velocity points at is the inflow plane: a buffer
+// particle that crosses it becomes a fluid particle, and a new buffer particle, with a new id,
+// takes its place one buffer depth upstream, so the buffer stays a regular lattice. Fluid
+// particles inside an outlet's box are removed.
+// These events are handled at rebuilds (the state vector is remade there), and a rebuild is
+// forced after any step at whose end a buffer particle has crossed its plane, or, in a case
+// without inlets, a fluid particle is more than dp inside an outlet: so when a particle is
+// injected or removed depends on the state alone, not on the ranks nor on a restart.
+// Counts go to <output dir>/inout.csv at every such event and into the run's summary.
+#include "sph/geometry.h"
+#include "sph/probes.h"
+
+#define INOUT_MAX 16
+
+typedef struct {
+  char       name[GEOMETRY_NAME_LEN];
+  PetscReal  box[6];  // the buffer zone [m]
+  Motion     motion;  // MOTION_VELOCITY with the ramp: the buffer's law
+  PetscInt   axis;    // flow along sign * e_axis
+  PetscReal  sign;
+  PetscReal  plane;   // the inflow plane: the box's downstream face along axis [m]
+  PetscReal  shift;   // buffer depth: lattice layers in the box times dp [m]
+  PetscInt64 count;   // buffer particles
+} Inlet;
+
+typedef struct {
+  char      name[GEOMETRY_NAME_LEN];
+  PetscReal box[6];
+} Outlet;
+
+typedef struct {
+  PetscInt   ninlet, noutlet;
+  Inlet      inlet[INOUT_MAX];  // inlet k makes particles of group group0 + k
+  Outlet     outlet[INOUT_MAX];
+  PetscInt   group0;            // the number of geometry objects
+  PetscReal  dp;
+  PetscInt64 next_gid;          // the next new particle's id: ids are never reused
+  PetscInt64 injected, removed; // totals since t = 0
+  PetscBool  due;               // an event is due at the next rebuild
+  PetscReal  first[2], last[2]; // fluid particles and volume at the run's start and now
+  char       file[PETSC_MAX_PATH_LEN];
+  FILE      *fp;                // rank 0: inout.csv
+} InOut;
+
+// Reads -sph_inlets, -sph_outlets and their options; support: the kernel's (a buffer must be
+// at least that deep).
+PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, const char dir[], InOut *io);
+// Widens [lo, hi] to hold every inlet box (the default domain).
+void InOutWidenBox(const InOut *io, PetscReal lo[3], PetscReal hi[3]);
+PetscErrorCode InOutCheckDomain(MPI_Comm comm, const InOut *io, const PetscReal lo[3], const PetscReal hi[3]);
+PetscErrorCode InOutView(const InOut *io, PetscViewer viewer);
+// A fresh run: the inlets' buffer particles, after the geometry's (ids from geo->count on).
+PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physics *ph, const Domain *dom, DM sw);
+// The motion law of the particles of a group: a geometry object's or an inlet's.
+static inline const Motion *InOutGroupMotion(const InOut *io, const Geometry *geo, PetscInt group)
+{
+  return group < geo->nobj ? &geo->obj[group].motion : &io->inlet[group - geo->nobj].motion;
+}
+// After a step: sets io->due (collective) from the owned state u and the kinds and groups.
+PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[]);
+// At a rebuild, with the swarm's fields current: if an event is due, injects and removes
+// particles (new ones may lie in another rank's cells: the migration that follows moves them)
+// and writes a row of inout.csv.
+PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t);
+// Opens inout.csv when the run starts (restart_step >= 0: keeps the rows up to that step) and,
+// on a fresh run, writes the row of step 0. u, m, kind: the owned state (STATE_DOF per
+// particle), masses and kinds.
+PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[]);
+PetscErrorCode InOutCheckpointWrite(const InOut *io, PetscViewer viewer);
+// On a restart, after the particles are loaded.
+PetscErrorCode InOutCheckpointRead(InOut *io, DM sw, PetscViewer viewer);
+// The totals and the fluid's count and volume, at the start and now, in one line.
+PetscErrorCode InOutSummary(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[]);
+PetscErrorCode InOutDestroy(InOut *io);

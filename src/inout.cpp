@@ -1,0 +1,429 @@
+// Inflow and outflow: inlets with a buffer of particles, outlets that remove fluid (inout.h).
+#include "sph/inout.h"
+#include "sph/halo.h"
+#include <petscviewerhdf5.h>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+// A site this close to a box face (in units of dp) counts as inside, as in geometry.cpp.
+static const PetscReal site_tol = 1e-6;
+
+// Lattice sites origin + (i + 1/2) dp inside [lo, hi] along one axis: i in [*i0, *i1].
+static void SiteRange(PetscReal origin, PetscReal dp, PetscReal lo, PetscReal hi, PetscInt *i0, PetscInt *i1)
+{
+  *i0 = (PetscInt)std::ceil((lo - origin) / dp - 0.5 - site_tol);
+  *i1 = (PetscInt)std::floor((hi - origin) / dp - 0.5 + site_tol);
+}
+
+static bool InBox(const PetscReal b[6], const PetscReal x[3], PetscReal inset)
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (!(x[d] >= b[d] + inset && x[d] <= b[d + 3] - inset)) return false;
+  return true;
+}
+
+static bool BoxesOverlap(const PetscReal a[6], const PetscReal b[6])
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (a[d + 3] <= b[d] || b[d + 3] <= a[d]) return false;
+  return true;
+}
+
+// Reads a list of names (-sph_inlets, -sph_outlets); each must be new among the objects and
+// the names already read.
+static PetscErrorCode ReadNames(MPI_Comm comm, const char opt[], const char text[], const Geometry *geo, const InOut *io, char names[][GEOMETRY_NAME_LEN], PetscInt *n)
+{
+  char     *list[INOUT_MAX + 1];
+  PetscInt  nl = INOUT_MAX + 1;
+  PetscBool set;
+
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, NULL, "Inflow and outflow options", NULL);
+  PetscCall(PetscOptionsStringArray(opt, text, NULL, list, &nl, &set));
+  PetscOptionsEnd();
+  *n = set ? nl : 0;
+  PetscCheck(*n <= INOUT_MAX, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s lists more than %d names", opt, INOUT_MAX);
+  for (PetscInt k = 0; k < *n; k++) {
+    PetscBool same = PETSC_FALSE;
+    PetscCall(ObjectCheckName(comm, opt, list[k]));
+    for (PetscInt g = 0; g < geo->nobj && !same; g++) PetscCall(PetscStrcmp(geo->obj[g].name, list[k], &same));
+    for (PetscInt j = 0; j < io->ninlet && !same; j++) PetscCall(PetscStrcmp(io->inlet[j].name, list[k], &same));
+    for (PetscInt j = 0; j < k && !same; j++) PetscCall(PetscStrcmp(names[j], list[k], &same));
+    PetscCheck(!same, comm, PETSC_ERR_ARG_WRONG, "%s: the name %s is already taken by an object, an inlet or an outlet", opt, list[k]);
+    PetscCall(PetscStrncpy(names[k], list[k], GEOMETRY_NAME_LEN));
+    PetscCall(PetscFree(list[k]));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode CheckBox(MPI_Comm comm, const char name[], const PetscReal b[6])
+{
+  PetscFunctionBeginUser;
+  for (PetscInt d = 0; d < 3; d++) PetscCheck(b[d + 3] > b[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "%s: -%s_box is empty along %c: [%g, %g]", name, name, (char)('x' + d), (double)b[d], (double)b[d + 3]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, const char dir[], InOut *io)
+{
+  char names[INOUT_MAX][GEOMETRY_NAME_LEN];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(io, sizeof(*io)));
+  io->group0 = geo->nobj;
+  io->dp     = geo->dp;
+  PetscCall(ReadNames(comm, "-sph_inlets", "Inlets NAME1,NAME2,...; each reads -NAME_box, -NAME_velocity, -NAME_ramp (default: none)", geo, io, names, &io->ninlet));
+  for (PetscInt k = 0; k < io->ninlet; k++) {
+    Inlet    *in = &io->inlet[k];
+    char      prefix[GEOMETRY_NAME_LEN + 1];
+    PetscReal *v = in->motion.velocity;
+    PetscInt  nonzero = 0, lo[3], hi[3];
+
+    PetscCall(PetscStrncpy(in->name, names[k], GEOMETRY_NAME_LEN));
+    PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", in->name));
+    in->motion.type = MOTION_VELOCITY;
+    PetscOptionsBegin(comm, prefix, "Inlet options", NULL);
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Buffer zone xmin,ymin,zmin,xmax,ymax,zmax [m], faces best on lattice planes; its face the velocity points at is the inflow plane (required)", 6, in->box, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Inflow velocity vx,vy,vz [m/s], along x, y or z (required)", 3, v, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-ramp", "Smooth start: the inflow velocity grows as (1 - cos(pi t/ramp))/2 over this time [s] (default 0: none)", &in->motion.ramp, PETSC_FALSE, OBJECT_REAL_NONNEGATIVE));
+    PetscOptionsEnd();
+    PetscCall(CheckBox(comm, in->name, in->box));
+    for (PetscInt d = 0; d < 3; d++)
+      if (v[d] != 0) {
+        nonzero++;
+        in->axis = d;
+      }
+    PetscCheck(nonzero == 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: -%s_velocity (%g, %g, %g) must be along x, y or z (one non-zero component)", in->name, in->name, (double)v[0], (double)v[1], (double)v[2]);
+    in->sign  = v[in->axis] > 0 ? 1 : -1;
+    in->plane = in->sign > 0 ? in->box[in->axis + 3] : in->box[in->axis];
+    in->count = 1;
+    for (PetscInt d = 0; d < 3; d++) {
+      SiteRange(geo->origin[d], geo->dp, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
+      PetscCheck(hi[d] >= lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: -%s_box holds no lattice site along %c", in->name, in->name, (char)('x' + d));
+      in->count *= hi[d] - lo[d] + 1;
+    }
+    in->shift = (hi[in->axis] - lo[in->axis] + 1) * geo->dp;
+    // A fluid particle at the plane must find buffer particles across its whole kernel support.
+    PetscCheck(in->shift >= support * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: its buffer is %" PetscInt_FMT " lattice layers (%g m) deep along %c, less than the kernel support %g m: deepen -%s_box", in->name, hi[in->axis] - lo[in->axis] + 1, (double)in->shift, (char)('x' + in->axis), (double)support, in->name);
+  }
+  PetscCall(ReadNames(comm, "-sph_outlets", "Outlets NAME1,NAME2,...; each reads -NAME_box (default: none)", geo, io, names, &io->noutlet));
+  for (PetscInt k = 0; k < io->noutlet; k++) {
+    Outlet *out = &io->outlet[k];
+    char    prefix[GEOMETRY_NAME_LEN + 1];
+
+    PetscCall(PetscStrncpy(out->name, names[k], GEOMETRY_NAME_LEN));
+    PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", out->name));
+    PetscOptionsBegin(comm, prefix, "Outlet options", NULL);
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m]: fluid particles that enter it are removed (required)", 6, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscOptionsEnd();
+    PetscCall(CheckBox(comm, out->name, out->box));
+    for (PetscInt j = 0; j < io->ninlet; j++) PetscCheck(!BoxesOverlap(out->box, io->inlet[j].box), comm, PETSC_ERR_ARG_OUTOFRANGE, "outlet %s overlaps inlet %s", out->name, io->inlet[j].name);
+  }
+  PetscCall(PetscSNPrintf(io->file, sizeof(io->file), "%s/inout.csv", dir));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void InOutWidenBox(const InOut *io, PetscReal lo[3], PetscReal hi[3])
+{
+  for (PetscInt k = 0; k < io->ninlet; k++)
+    for (PetscInt d = 0; d < 3; d++) {
+      lo[d] = PetscMin(lo[d], io->inlet[k].box[d]);
+      hi[d] = PetscMax(hi[d], io->inlet[k].box[d + 3]);
+    }
+}
+
+PetscErrorCode InOutCheckDomain(MPI_Comm comm, const InOut *io, const PetscReal lo[3], const PetscReal hi[3])
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < io->ninlet; k++) {
+    const PetscReal *b = io->inlet[k].box;
+    for (PetscInt d = 0; d < 3; d++) PetscCheck(b[d] >= lo[d] && b[d + 3] <= hi[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: its box [%g, %g] along %c is not inside -sph_domain [%g, %g]", io->inlet[k].name, (double)b[d], (double)b[d + 3], (char)('x' + d), (double)lo[d], (double)hi[d]);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutView(const InOut *io, PetscViewer viewer)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < io->ninlet; k++) {
+    const Inlet     *in = &io->inlet[k];
+    const PetscReal *b = in->box, *v = in->motion.velocity;
+    PetscCall(PetscViewerASCIIPrintf(viewer, "inlet %s (group %" PetscInt_FMT "): buffer [%g, %g] x [%g, %g] x [%g, %g], %g m deep, velocity (%g, %g, %g) m/s, ramp %g s, inflow plane %c = %g: %" PetscInt64_FMT " buffer particles\n", in->name, io->group0 + k, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5], (double)in->shift, (double)v[0], (double)v[1], (double)v[2], (double)in->motion.ramp, (char)('x' + in->axis), (double)in->plane, in->count));
+  }
+  for (PetscInt k = 0; k < io->noutlet; k++) {
+    const PetscReal *b = io->outlet[k].box;
+    PetscCall(PetscViewerASCIIPrintf(viewer, "outlet %s: fluid particles in [%g, %g] x [%g, %g] x [%g, %g] are removed\n", io->outlet[k].name, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]));
+  }
+  if (io->ninlet || io->noutlet) PetscCall(PetscViewerASCIIPrintf(viewer, "inflow and outflow counts -> %s\n", io->file));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physics *ph, const Domain *dom, DM sw)
+{
+  MPI_Comm       comm;
+  PetscMPIInt    rank;
+  ParticleFields f;
+  PetscInt64     gid = geo->count;
+  struct Site {
+    PetscReal  x[3];
+    PetscInt   k;
+    PetscInt64 gid;
+  };
+  std::vector<Site> mine;
+
+  PetscFunctionBeginUser;
+  io->next_gid = gid;
+  if (!io->ninlet) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  // The buffers take their boxes' sites: an object's particle there would sit on one.
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscInt k = 0; k < io->ninlet; k++) {
+    PetscInt inside = 0;
+    for (PetscInt i = 0; i < f.n; i++) inside += InBox(io->inlet[k].box, &f.x[3 * i], -site_tol * geo->dp);
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &inside, 1, MPIU_INT, MPI_SUM, comm));
+    PetscCheck(!inside, comm, PETSC_ERR_ARG_WRONG, "inlet %s: %" PetscInt_FMT " particles of the case's objects lie in its box, where its buffer goes", io->inlet[k].name, inside);
+  }
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  // Every rank enumerates every site, as GeometryCreateParticles does, so ids do not depend on the ranks.
+  for (PetscInt k = 0; k < io->ninlet; k++) {
+    const Inlet *in = &io->inlet[k];
+    PetscInt     lo[3], hi[3];
+    for (PetscInt d = 0; d < 3; d++) SiteRange(geo->origin[d], geo->dp, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
+    for (PetscInt c = lo[2]; c <= hi[2]; c++)
+      for (PetscInt b = lo[1]; b <= hi[1]; b++)
+        for (PetscInt a = lo[0]; a <= hi[0]; a++) {
+          const PetscInt  idx[3] = {a, b, c};
+          Site            s      = {{0, 0, 0}, k, gid++};
+          for (PetscInt d = 0; d < 3; d++) s.x[d] = geo->origin[d] + (idx[d] + 0.5) * geo->dp;
+          if (DomainInside(dom, s.x) && DomainOwner(dom, s.x) == rank) mine.push_back(s);
+        }
+  }
+  io->next_gid = gid;
+  PetscInt n0;
+  PetscCall(DMSwarmGetLocalSize(sw, &n0));
+  PetscCall(DMSwarmAddNPoints(sw, (PetscInt)mine.size()));
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (size_t s = 0; s < mine.size(); s++) {
+    const PetscInt i = n0 + (PetscInt)s;
+    const Inlet   *in = &io->inlet[mine[s].k];
+    PetscReal      x[3], a[3];
+    MotionEvaluate(&in->motion, mine[s].x, 0, x, &f.v[3 * i], a);
+    for (PetscInt d = 0; d < 3; d++) f.x[3 * i + d] = f.x0[3 * i + d] = mine[s].x[d];
+    // Hydrostatic below the buffer's top, as a fluid object is below its own.
+    f.p[i]     = PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2]));
+    f.rho[i]   = PhysicsDensity(ph, f.p[i]);
+    f.m[i]     = ph->rho0 * geo->dp * geo->dp * geo->dp;
+    f.kind[i]  = KIND_INLET;
+    f.group[i] = io->group0 + mine[s].k;
+    f.gid[i]   = mine[s].gid;
+    f.rank[i]  = rank;
+  }
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static inline bool Crossed(const Inlet *in, const PetscReal x[3])
+{
+  return in->sign * (x[in->axis] - in->plane) >= 0;
+}
+
+static bool InOutlet(const InOut *io, const PetscReal x[3], PetscReal inset)
+{
+  for (PetscInt k = 0; k < io->noutlet; k++)
+    if (InBox(io->outlet[k].box, x, inset)) return true;
+  return false;
+}
+
+PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[])
+{
+  PetscBool due = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
+  for (PetscInt i = 0; i < n && !due; i++) {
+    const PetscReal *x = &u[STATE_DOF * i];
+    if (kind[i] == KIND_INLET) due = (PetscBool)Crossed(&io->inlet[group[i] - io->group0], x);
+    // With inlets, removal waits for their events: the fluid then always fills the channel to
+    // the same lattice layer when counted.
+    else if (!io->ninlet && kind[i] == KIND_FLUID) due = (PetscBool)InOutlet(io, x, io->dp);
+  }
+  PetscCall(MPIU_Allreduce(&due, &io->due, 1, MPIU_BOOL, MPI_LOR, comm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Fluid particles, mass and volume sum m/rho, and buffer particles, over the ranks; rho[i stride].
+static PetscErrorCode Tally(MPI_Comm comm, PetscInt n, const PetscReal rho[], PetscInt stride, const PetscReal m[], const PetscInt kind[], PetscReal t[4])
+{
+  PetscFunctionBeginUser;
+  for (PetscInt c = 0; c < 4; c++) t[c] = 0;
+  for (PetscInt i = 0; i < n; i++) {
+    if (kind[i] == KIND_INLET) t[3] += 1;
+    if (kind[i] != KIND_FLUID) continue;
+    t[0] += 1;
+    t[1] += m[i];
+    t[2] += m[i] / rho[stride * i];
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, t, 4, MPIU_REAL, MPIU_SUM, comm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// One row of inout.csv from the tally t.
+static PetscErrorCode WriteRow(InOut *io, PetscInt step, PetscReal time, const PetscReal t[4])
+{
+  const PetscReal row[6] = {(PetscReal)io->injected, (PetscReal)io->removed, t[0], t[1], t[2], t[3]};
+
+  PetscFunctionBeginUser;
+  io->last[0] = t[0];
+  io->last[1] = t[2];
+  PetscCall(ProbeFileRow(io->fp, step, time, 6, row));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
+{
+  MPI_Comm       comm;
+  PetscMPIInt    rank, size;
+  ParticleFields f;
+  struct Spawn {
+    PetscReal  x[3], x0[3], v[3], rho, m;
+    PetscInt   group;
+    PetscInt64 parent; // the id of the particle that left the buffer
+  };
+  std::vector<Spawn>    spawn;
+  std::vector<PetscInt> gone;
+
+  PetscFunctionBeginUser;
+  if (!io->due) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscInt i = 0; i < f.n; i++) {
+    const PetscReal *x = &f.x[3 * i];
+    if (f.kind[i] == KIND_INLET) {
+      const Inlet *in = &io->inlet[f.group[i] - io->group0];
+      if (!Crossed(in, x)) continue;
+      // It becomes fluid; its successor enters the buffer one buffer depth upstream, on the
+      // same law (initial position shifted as well), with its velocity and density.
+      Spawn s = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, f.rho[i], f.m[i], f.group[i], f.gid[i]};
+      for (PetscInt d = 0; d < 3; d++) {
+        const PetscReal back = d == in->axis ? in->sign * in->shift : 0;
+        s.x[d]               = x[d] - back;
+        s.x0[d]              = f.x0[3 * i + d] - back;
+        s.v[d]               = f.v[3 * i + d];
+      }
+      spawn.push_back(s);
+      f.kind[i] = KIND_FLUID;
+    } else if (f.kind[i] == KIND_FLUID && InOutlet(io, x, 0)) gone.push_back(i);
+  }
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  // Removal moves the last particle into the freed slot: walk backwards.
+  for (auto i = gone.rbegin(); i != gone.rend(); ++i) PetscCall(DMSwarmRemovePointAtIndex(sw, *i));
+
+  // New ids: io->next_gid on, in the order of their parents' ids, so they do not depend on
+  // which rank holds what.
+  PetscMPIInt             nloc = (PetscMPIInt)spawn.size();
+  std::vector<PetscMPIInt> counts(size), displs(size + 1, 0);
+  PetscCallMPI(MPI_Allgather(&nloc, 1, MPI_INT, counts.data(), 1, MPI_INT, comm));
+  for (PetscMPIInt r = 0; r < size; r++) displs[r + 1] = displs[r] + counts[r];
+  std::vector<PetscInt64> mine(nloc), all(displs[size]);
+  for (PetscMPIInt s = 0; s < nloc; s++) mine[s] = spawn[s].parent;
+  PetscCallMPI(MPI_Allgatherv(mine.data(), nloc, MPIU_INT64, all.data(), counts.data(), displs.data(), MPIU_INT64, comm));
+  std::sort(all.begin(), all.end());
+  PetscInt n0;
+  PetscCall(DMSwarmGetLocalSize(sw, &n0));
+  PetscCall(DMSwarmAddNPoints(sw, nloc));
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscMPIInt s = 0; s < nloc; s++) {
+    const Spawn   &p = spawn[s];
+    const PetscInt i = n0 + s;
+    for (PetscInt d = 0; d < 3; d++) {
+      f.x[3 * i + d]  = p.x[d];
+      f.x0[3 * i + d] = p.x0[d];
+      f.v[3 * i + d]  = p.v[d];
+    }
+    f.rho[i]   = p.rho;
+    f.p[i]     = 0; // the pressure is made from rho when the state is next synced
+    f.m[i]     = p.m;
+    f.kind[i]  = KIND_INLET;
+    f.group[i] = p.group;
+    f.gid[i]   = io->next_gid + (std::lower_bound(all.begin(), all.end(), p.parent) - all.begin());
+    f.rank[i]  = rank;
+  }
+  PetscInt64 ev[2] = {(PetscInt64)all.size(), (PetscInt64)gone.size()};
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ev[1], 1, MPIU_INT64, MPI_SUM, comm));
+  io->next_gid += ev[0];
+  io->injected += ev[0];
+  io->removed += ev[1];
+  PetscReal tally[4];
+  PetscCall(Tally(comm, f.n, f.rho, 1, f.m, f.kind, tally));
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  PetscCall(WriteRow(io, step, t, tally));
+  io->due = PETSC_FALSE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+{
+  PetscReal tally[4];
+
+  PetscFunctionBeginUser;
+  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
+  // The rows are written at rebuilds, before a checkpoint of the same step: keep that step's.
+  PetscCall(ProbeFileOpen(comm, io->file, "step,time,injected,removed,fluid_particles,fluid_mass,fluid_volume,inlet_particles", restart_step >= 0 ? restart_step + 1 : -1, &io->fp));
+  PetscCall(Tally(comm, n, &u[6], STATE_DOF, m, kind, tally));
+  io->first[0] = tally[0];
+  io->first[1] = tally[2];
+  if (restart_step < 0) PetscCall(WriteRow(io, 0, 0, tally));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutCheckpointWrite(const InOut *io, PetscViewer viewer)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "next_id", PETSC_INT64, &io->next_gid));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "injected", PETSC_INT64, &io->injected));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "inout_removed", PETSC_INT64, &io->removed));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutCheckpointRead(InOut *io, DM sw, PetscViewer viewer)
+{
+  MPI_Comm         comm;
+  ParticleFields   f;
+  const PetscInt64 zero = 0;
+  PetscInt64       next, max = -1;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  // Checkpoints of older versions lack these: their ids then end at the largest one present.
+  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "next_id", PETSC_INT64, &zero, &next));
+  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "injected", PETSC_INT64, &zero, &io->injected));
+  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "inout_removed", PETSC_INT64, &zero, &io->removed));
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscInt i = 0; i < f.n; i++) max = PetscMax(max, f.gid[i]);
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &max, 1, MPIU_INT64, MPI_MAX, comm));
+  io->next_gid = PetscMax(next, max + 1);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutSummary(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+{
+  PetscReal tally[4];
+
+  PetscFunctionBeginUser;
+  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(Tally(comm, n, &u[6], STATE_DOF, m, kind, tally));
+  PetscCall(PetscPrintf(comm, "inflow and outflow: %" PetscInt64_FMT " particles injected, %" PetscInt64_FMT " removed; fluid particles %.0f -> %.0f, fluid volume %g -> %g m^3 (%+.3f%%); next id %" PetscInt64_FMT "\n", io->injected, io->removed, (double)io->first[0], (double)tally[0], (double)io->first[1], (double)tally[2], (double)(100 * (tally[2] / io->first[1] - 1)), io->next_gid));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutDestroy(InOut *io)
+{
+  PetscFunctionBeginUser;
+  if (io->fp) std::fclose(io->fp);
+  io->fp = NULL;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
