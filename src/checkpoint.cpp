@@ -87,6 +87,7 @@ PetscErrorCode CheckpointWrite(Sim *sim, PetscInt step, PetscReal t, PetscReal d
   for (size_t k = 0; k < sizeof(ivals) / sizeof(ivals[0]); k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", inames[k], PETSC_INT, &ivals[k]));
   for (size_t k = 0; k < sizeof(rvals) / sizeof(rvals[0]); k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", rnames[k], PETSC_REAL, &rvals[k]));
   std::vector<PetscReal> npts(sim->out.npoints, sim->out.npoints + sim->out.count);
+  PetscCall(InOutCheckpointWrite(&sim->io, viewer));
   PetscCall(WriteRootArray(sim->comm, viewer, "snapshot_times", sim->out.count, sim->out.times));
   PetscCall(WriteRootArray(sim->comm, viewer, "snapshot_npoints", sim->out.count, npts.data()));
   PetscCall(PetscViewerDestroy(&viewer));
@@ -180,6 +181,7 @@ PetscErrorCode CheckpointLoad(Sim *sim, RestartInfo *ri)
   const char *rnames[] = {"time", "dt", "amax", "cmax", "mumax", "dt_first", "output_next", "probe_next"};
   for (size_t k = 0; k < sizeof(iv) / sizeof(iv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", inames[k], PETSC_INT, NULL, iv[k]));
   for (size_t k = 0; k < sizeof(rv) / sizeof(rv[0]); k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", rnames[k], PETSC_REAL, NULL, rv[k]));
+  PetscCall(InOutCheckpointRead(&sim->io, sim->sw, viewer));
   PetscCall(PetscMalloc2(ri->out_count, &ri->snap_times, ri->out_count, &ri->snap_npoints));
   std::vector<PetscReal> npts(ri->out_count);
   PetscCall(ReadRootArray(sim->comm, viewer, "snapshot_times", ri->out_count, ri->snap_times));

@@ -16,13 +16,6 @@ static void SiteRange(PetscReal origin, PetscReal dp, PetscReal lo, PetscReal hi
   *i1 = (PetscInt)std::floor((hi - origin) / dp - 0.5 + site_tol);
 }
 
-static bool InBox(const PetscReal b[6], const PetscReal x[3], PetscReal inset)
-{
-  for (PetscInt d = 0; d < 3; d++)
-    if (!(x[d] >= b[d] + inset && x[d] <= b[d + 3] - inset)) return false;
-  return true;
-}
-
 static bool BoxesOverlap(const PetscReal a[6], const PetscReal b[6])
 {
   for (PetscInt d = 0; d < 3; d++)
@@ -64,7 +57,7 @@ static PetscErrorCode CheckBox(MPI_Comm comm, const char name[], const PetscReal
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, const char dir[], InOut *io)
+PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, InOut *io)
 {
   char names[INOUT_MAX][GEOMETRY_NAME_LEN];
 
@@ -72,6 +65,7 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
   PetscCall(PetscMemzero(io, sizeof(*io)));
   io->group0 = geo->nobj;
   io->dp     = geo->dp;
+  io->support = support;
   PetscCall(ReadNames(comm, "-sph_inlets", "Inlets NAME1,NAME2,...; each reads -NAME_box, -NAME_velocity, -NAME_ramp (default: none)", geo, io, names, &io->ninlet));
   for (PetscInt k = 0; k < io->ninlet; k++) {
     Inlet    *in = &io->inlet[k];
@@ -117,9 +111,10 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m]: fluid particles that enter it are removed (required)", 6, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
     PetscOptionsEnd();
     PetscCall(CheckBox(comm, out->name, out->box));
+    // Fluid just short of the outlet must find outlet buffer particles across its kernel support.
+    for (PetscInt d = 0; d < 3; d++) PetscCheck(out->box[d + 3] - out->box[d] >= support + geo->dp, comm, PETSC_ERR_ARG_OUTOFRANGE, "outlet %s: -%s_box is %g m thick along %c, less than the kernel support plus dp, %g m", out->name, out->name, (double)(out->box[d + 3] - out->box[d]), (char)('x' + d), (double)(support + geo->dp));
     for (PetscInt j = 0; j < io->ninlet; j++) PetscCheck(!BoxesOverlap(out->box, io->inlet[j].box), comm, PETSC_ERR_ARG_OUTOFRANGE, "outlet %s overlaps inlet %s", out->name, io->inlet[j].name);
   }
-  PetscCall(PetscSNPrintf(io->file, sizeof(io->file), "%s/inout.csv", dir));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -132,12 +127,49 @@ void InOutWidenBox(const InOut *io, PetscReal lo[3], PetscReal hi[3])
     }
 }
 
-PetscErrorCode InOutCheckDomain(MPI_Comm comm, const InOut *io, const PetscReal lo[3], const PetscReal hi[3])
+// Along a periodic direction a box must span the period; its zone is then unbounded there.
+static PetscErrorCode SetZone(MPI_Comm comm, const char what[], const char name[], const PetscReal box[6], const PetscReal lo[3], const PetscReal hi[3], const PetscBool periodic[3], PetscReal zone[6])
 {
   PetscFunctionBeginUser;
+  for (PetscInt d = 0; d < 6; d++) zone[d] = box[d];
+  for (PetscInt d = 0; d < 3; d++) {
+    if (!periodic[d]) continue;
+    const PetscReal tol = 1e-9 * (hi[d] - lo[d]);
+    PetscCheck(box[d] <= lo[d] + tol && box[d + 3] >= hi[d] - tol, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s %s: -%s_box spans [%g, %g] along %c, a periodic direction: it must span the whole period [%g, %g]", what, name, name, (double)box[d], (double)box[d + 3], (char)('x' + d), (double)lo[d], (double)hi[d]);
+    zone[d]     = PETSC_MIN_REAL;
+    zone[d + 3] = PETSC_MAX_REAL;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode InOutCheckDomain(MPI_Comm comm, InOut *io, const Geometry *geo, const PetscReal lo[3], const PetscReal hi[3], const PetscBool periodic[3])
+{
+  PetscBool fluid = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  for (PetscInt g = 0; g < geo->nobj; g++) fluid = (PetscBool)(fluid || geo->obj[g].kind == KIND_FLUID);
   for (PetscInt k = 0; k < io->ninlet; k++) {
-    const PetscReal *b = io->inlet[k].box;
-    for (PetscInt d = 0; d < 3; d++) PetscCheck(b[d] >= lo[d] && b[d + 3] <= hi[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: its box [%g, %g] along %c is not inside -sph_domain [%g, %g]", io->inlet[k].name, (double)b[d], (double)b[d + 3], (char)('x' + d), (double)lo[d], (double)hi[d]);
+    Inlet           *in = &io->inlet[k];
+    const PetscReal *b  = in->box;
+    const PetscInt   a  = in->axis;
+    const char       c  = (char)('x' + a);
+    for (PetscInt d = 0; d < 3; d++) PetscCheck(b[d] >= lo[d] && b[d + 3] <= hi[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: its box [%g, %g] along %c is not inside -sph_domain [%g, %g]", in->name, (double)b[d], (double)b[d + 3], (char)('x' + d), (double)lo[d], (double)hi[d]);
+    PetscCheck(!periodic[a], comm, PETSC_ERR_ARG_WRONG, "inlet %s: its flow is along %c, a periodic direction (-sph_periodic): fluid would come back through the inlet", in->name, c);
+    PetscCall(SetZone(comm, "inlet", in->name, b, lo, hi, periodic, io->inlet[k].zone));
+    // Downstream of the plane there must be room for the fluid, and the case's fluid, if any.
+    const PetscReal room = in->sign > 0 ? hi[a] - in->plane : in->plane - lo[a];
+    PetscCheck(room >= in->shift, comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: -%s_velocity points along %c%c, but only %g m of the domain lie downstream of its inflow plane %c = %g (at least the buffer depth %g m needed): is the velocity backwards?", in->name, in->name, in->sign > 0 ? '+' : '-', c, (double)room, c, (double)in->plane, (double)in->shift);
+    if (fluid) {
+      const PetscReal down = in->sign > 0 ? geo->fluid_bbox[a + 3] - in->plane : in->plane - geo->fluid_bbox[a];
+      PetscCheck(down > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: -%s_velocity points along %c%c, away from the fluid (its particles span [%g, %g] along %c, upstream of the inflow plane %c = %g): is the velocity backwards?", in->name, in->name, in->sign > 0 ? '+' : '-', c, (double)geo->fluid_bbox[a], (double)geo->fluid_bbox[a + 3], c, c, (double)in->plane);
+    }
+  }
+  for (PetscInt k = 0; k < io->noutlet; k++) {
+    const PetscReal *b       = io->outlet[k].box;
+    bool             outside = false;
+    for (PetscInt d = 0; d < 3; d++) outside = outside || b[d + 3] <= lo[d] || b[d] >= hi[d];
+    PetscCheck(!outside, comm, PETSC_ERR_ARG_OUTOFRANGE, "outlet %s: its box [%g, %g] x [%g, %g] x [%g, %g] lies entirely outside -sph_domain [%g, %g] x [%g, %g] x [%g, %g]: no particle would ever be removed by it", io->outlet[k].name, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5], (double)lo[0], (double)hi[0], (double)lo[1], (double)hi[1], (double)lo[2], (double)hi[2]);
+    PetscCall(SetZone(comm, "outlet", io->outlet[k].name, b, lo, hi, periodic, io->outlet[k].zone));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -154,7 +186,7 @@ PetscErrorCode InOutView(const InOut *io, PetscViewer viewer)
     const PetscReal *b = io->outlet[k].box;
     PetscCall(PetscViewerASCIIPrintf(viewer, "outlet %s: fluid particles in [%g, %g] x [%g, %g] x [%g, %g] are removed\n", io->outlet[k].name, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]));
   }
-  if (io->ninlet || io->noutlet) PetscCall(PetscViewerASCIIPrintf(viewer, "inflow and outflow counts -> %s\n", io->file));
+  if (io->ninlet || io->noutlet) PetscCall(PetscViewerASCIIPrintf(viewer, "inflow and outflow counts -> inout.csv in the output directory\n"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -180,7 +212,7 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt k = 0; k < io->ninlet; k++) {
     PetscInt inside = 0;
-    for (PetscInt i = 0; i < f.n; i++) inside += InBox(io->inlet[k].box, &f.x[3 * i], -site_tol * geo->dp);
+    for (PetscInt i = 0; i < f.n; i++) inside += InOutInBox(io->inlet[k].box, &f.x[3 * i], -site_tol * geo->dp);
     PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &inside, 1, MPIU_INT, MPI_SUM, comm));
     PetscCheck(!inside, comm, PETSC_ERR_ARG_WRONG, "inlet %s: %" PetscInt_FMT " particles of the case's objects lie in its box, where its buffer goes", io->inlet[k].name, inside);
   }
@@ -231,7 +263,7 @@ static inline bool Crossed(const Inlet *in, const PetscReal x[3])
 static bool InOutlet(const InOut *io, const PetscReal x[3], PetscReal inset)
 {
   for (PetscInt k = 0; k < io->noutlet; k++)
-    if (InBox(io->outlet[k].box, x, inset)) return true;
+    if (InOutInBox(io->outlet[k].zone, x, inset)) return true;
   return false;
 }
 
@@ -244,39 +276,39 @@ PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal 
   for (PetscInt i = 0; i < n && !due; i++) {
     const PetscReal *x = &u[STATE_DOF * i];
     if (kind[i] == KIND_INLET) due = (PetscBool)Crossed(&io->inlet[group[i] - io->group0], x);
-    // With inlets, removal waits for their events: the fluid then always fills the channel to
-    // the same lattice layer when counted.
-    else if (!io->ninlet && kind[i] == KIND_FLUID) due = (PetscBool)InOutlet(io, x, io->dp);
+    // dp deep in: the outlet's buffer then always starts within dp of its face.
+    else if (kind[i] == KIND_FLUID) due = (PetscBool)InOutlet(io, x, io->dp);
+    else if (kind[i] == KIND_OUTLET) due = (PetscBool)!InOutlet(io, x, 0);
   }
   PetscCall(MPIU_Allreduce(&due, &io->due, 1, MPIU_BOOL, MPI_LOR, comm));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Fluid particles, mass and volume sum m/rho, and buffer particles, over the ranks; rho[i stride].
-static PetscErrorCode Tally(MPI_Comm comm, PetscInt n, const PetscReal rho[], PetscInt stride, const PetscReal m[], const PetscInt kind[], PetscReal t[4])
+// Over the ranks: fluid particles, their mass and volume sum m/rho, inlet and outlet buffer
+// particles; rho[i stride].
+static PetscErrorCode Tally(MPI_Comm comm, PetscInt n, const PetscReal rho[], PetscInt stride, const PetscReal m[], const PetscInt kind[], PetscReal t[5])
 {
   PetscFunctionBeginUser;
-  for (PetscInt c = 0; c < 4; c++) t[c] = 0;
+  for (PetscInt c = 0; c < 5; c++) t[c] = 0;
   for (PetscInt i = 0; i < n; i++) {
     if (kind[i] == KIND_INLET) t[3] += 1;
+    if (kind[i] == KIND_OUTLET) t[4] += 1;
     if (kind[i] != KIND_FLUID) continue;
     t[0] += 1;
     t[1] += m[i];
     t[2] += m[i] / rho[stride * i];
   }
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, t, 4, MPIU_REAL, MPIU_SUM, comm));
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, t, 5, MPIU_REAL, MPIU_SUM, comm));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 // One row of inout.csv from the tally t.
-static PetscErrorCode WriteRow(InOut *io, PetscInt step, PetscReal time, const PetscReal t[4])
+static PetscErrorCode WriteRow(InOut *io, PetscInt step, PetscReal time, const PetscReal t[5])
 {
-  const PetscReal row[6] = {(PetscReal)io->injected, (PetscReal)io->removed, t[0], t[1], t[2], t[3]};
+  const PetscReal row[7] = {(PetscReal)io->injected, (PetscReal)io->removed, t[0], t[1], t[2], t[3], t[4]};
 
   PetscFunctionBeginUser;
-  io->last[0] = t[0];
-  io->last[1] = t[2];
-  PetscCall(ProbeFileRow(io->fp, step, time, 6, row));
+  PetscCall(ProbeFileRow(io->fp, step, time, 7, row));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -292,9 +324,10 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
   };
   std::vector<Spawn>    spawn;
   std::vector<PetscInt> gone;
+  PetscInt64            converted = 0;
 
   PetscFunctionBeginUser;
-  if (!io->due) PetscFunctionReturn(PETSC_SUCCESS);
+  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
@@ -315,7 +348,11 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
       }
       spawn.push_back(s);
       f.kind[i] = KIND_FLUID;
-    } else if (f.kind[i] == KIND_FLUID && InOutlet(io, x, 0)) gone.push_back(i);
+    } else if (f.kind[i] == KIND_FLUID && InOutlet(io, x, 0)) {
+      f.kind[i] = KIND_OUTLET; // it keeps its velocity and density
+      converted++;
+    }
+    else if (f.kind[i] == KIND_OUTLET && !InOutlet(io, x, 0)) gone.push_back(i);
   }
   PetscCall(ParticlesRestoreFields(sw, &f));
   // Removal moves the last particle into the freed slot: walk backwards.
@@ -351,27 +388,31 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
     f.gid[i]   = io->next_gid + (std::lower_bound(all.begin(), all.end(), p.parent) - all.begin());
     f.rank[i]  = rank;
   }
-  PetscInt64 ev[2] = {(PetscInt64)all.size(), (PetscInt64)gone.size()};
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ev[1], 1, MPIU_INT64, MPI_SUM, comm));
+  // Events: injections, conversions to the outlet buffer, removals.
+  PetscInt64 ev[3] = {(PetscInt64)all.size(), converted, (PetscInt64)gone.size()};
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &ev[1], 2, MPIU_INT64, MPI_SUM, comm));
   io->next_gid += ev[0];
   io->injected += ev[0];
-  io->removed += ev[1];
-  PetscReal tally[4];
-  PetscCall(Tally(comm, f.n, f.rho, 1, f.m, f.kind, tally));
+  io->removed += ev[2];
+  if (ev[0] || ev[1] || ev[2]) {
+    PetscReal tally[5];
+    PetscCall(Tally(comm, f.n, f.rho, 1, f.m, f.kind, tally));
+    PetscCall(WriteRow(io, step, t, tally));
+  }
   PetscCall(ParticlesRestoreFields(sw, &f));
-  PetscCall(WriteRow(io, step, t, tally));
   io->due = PETSC_FALSE;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, const char dir[], PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
 {
-  PetscReal tally[4];
+  PetscReal tally[5];
 
   PetscFunctionBeginUser;
   if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscSNPrintf(io->file, sizeof(io->file), "%s/inout.csv", dir));
   // The rows are written at rebuilds, before a checkpoint of the same step: keep that step's.
-  PetscCall(ProbeFileOpen(comm, io->file, "step,time,injected,removed,fluid_particles,fluid_mass,fluid_volume,inlet_particles", restart_step >= 0 ? restart_step + 1 : -1, &io->fp));
+  PetscCall(ProbeFileOpen(comm, io->file, "step,time,injected,removed,fluid_particles,fluid_mass,fluid_volume,inlet_particles,outlet_particles", restart_step >= 0 ? restart_step + 1 : -1, &io->fp));
   PetscCall(Tally(comm, n, &u[6], STATE_DOF, m, kind, tally));
   io->first[0] = tally[0];
   io->first[1] = tally[2];
@@ -379,39 +420,43 @@ PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, PetscInt restart_step, PetscI
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// PETSc 3.18 writes no 64-bit integer attribute type but PETSC_LONG (64 bits on the platforms built for).
+static const char *const ckpt_names[] = {"inout_next_id", "inout_injected", "inout_removed"};
+
 PetscErrorCode InOutCheckpointWrite(const InOut *io, PetscViewer viewer)
 {
+  const long v[3] = {(long)io->next_gid, (long)io->injected, (long)io->removed};
+
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "next_id", PETSC_INT64, &io->next_gid));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "injected", PETSC_INT64, &io->injected));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "inout_removed", PETSC_INT64, &io->removed));
+  for (PetscInt k = 0; k < 3; k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", ckpt_names[k], PETSC_LONG, &v[k]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode InOutCheckpointRead(InOut *io, DM sw, PetscViewer viewer)
 {
-  MPI_Comm         comm;
-  ParticleFields   f;
-  const PetscInt64 zero = 0;
-  PetscInt64       next, max = -1;
+  MPI_Comm       comm;
+  ParticleFields f;
+  const long     zero = 0;
+  long           v[3];
+  PetscInt64     max = -1;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
-  // Checkpoints of older versions lack these: their ids then end at the largest one present.
-  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "next_id", PETSC_INT64, &zero, &next));
-  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "injected", PETSC_INT64, &zero, &io->injected));
-  PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "inout_removed", PETSC_INT64, &zero, &io->removed));
+  // Checkpoints without these (no inlets, or older): the ids then continue after the largest one present.
+  for (PetscInt k = 0; k < 3; k++) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", ckpt_names[k], PETSC_LONG, &zero, &v[k]));
+  io->injected = v[1];
+  io->removed  = v[2];
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) max = PetscMax(max, f.gid[i]);
   PetscCall(ParticlesRestoreFields(sw, &f));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &max, 1, MPIU_INT64, MPI_MAX, comm));
-  io->next_gid = PetscMax(next, max + 1);
+  io->next_gid = PetscMax((PetscInt64)v[0], max + 1);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode InOutSummary(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
 {
-  PetscReal tally[4];
+  PetscReal tally[5];
 
   PetscFunctionBeginUser;
   if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);

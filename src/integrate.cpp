@@ -14,12 +14,12 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// The law's position, velocity and acceleration of owned moving-wall particle i at time t.
+// The law's position, velocity and acceleration of owned moving-wall or inlet-buffer particle i at time t.
 // Along a periodic direction, the image next to the particle's position at the last rebuild:
 // positions are wrapped only at rebuilds.
 static inline void MovingWall(const Sim *sim, PetscInt i, PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3])
 {
-  MotionEvaluate(&sim->geo.obj[sim->own_group[i]].motion, &sim->own_x0[3 * i], t, x, v, a);
+  MotionEvaluate(InOutGroupMotion(&sim->io, &sim->geo, sim->own_group[i]), &sim->own_x0[3 * i], t, x, v, a);
   DomainNearestImage(&sim->dom, &sim->xref[3 * i], x);
 }
 
@@ -28,11 +28,11 @@ PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)
   PetscReal *u;
 
   PetscFunctionBeginUser;
-  if (!sim->geo.nmoving) PetscFunctionReturn(PETSC_SUCCESS);
+  if (!sim->geo.nmoving && !sim->io.ninlet) PetscFunctionReturn(PETSC_SUCCESS);
   // Positions from the law, not from integrating its velocity: no drift over long runs.
   PetscCall(VecGetArray(sim->U, &u));
   for (PetscInt i = 0; i < sim->nown; i++)
-    if (sim->own_kind[i] == KIND_MOVING) {
+    if (sim->own_kind[i] == KIND_MOVING || sim->own_kind[i] == KIND_INLET) {
       PetscReal a[3];
       MovingWall(sim, i, t, &u[STATE_DOF * i], &u[STATE_DOF * i + 3], a);
     }
@@ -102,21 +102,24 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       PetscReal     *fi    = &f[STATE_DOF * i];
       const PetscInt kindi = w->kind[s];
       PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0};
-      if (kindi != KIND_WALL || near_active) {
+      const bool     fluid = kindi == KIND_FLUID || kindi == KIND_OUTLET; // an outlet's buffer flows on as fluid
+      if (kindi != KIND_INLET && (kindi != KIND_WALL || near_active)) { // an inlet's buffer follows its law alone
+
         CellListForNeighbours(cl, s, c, ph->kernel.support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
           if (kindi == KIND_WALL && w->kind[t] == KIND_WALL) return; // fixed walls: no relative motion
           const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-          PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(kindi == KIND_FLUID && w->kind[t] == KIND_FLUID), &sum);
+          PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(fluid && (w->kind[t] == KIND_FLUID || w->kind[t] == KIND_OUTLET)), &sum);
         });
       }
-      fi[6] = sum.drho;
-      if (kindi == KIND_FLUID) {
+      // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h).
+      fi[6] = kindi == KIND_INLET || (!fluid && InOutZone(&sim->io, &cl->xs[3 * s])) ? 0 : sum.drho;
+      if (fluid) {
         for (PetscInt d = 0; d < 3; d++) {
           fi[d]     = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d];
           fi[3 + d] = sum.acc[d] + BodyForceComponent(ph, &sim->bf, &cl->xs[3 * s], d);
         }
         amax = PetscMax(amax, std::sqrt(fi[3] * fi[3] + fi[4] * fi[4] + fi[5] * fi[5]));
-      } else if (kindi == KIND_MOVING) { // between steps the stages follow the law's rates
+      } else if (kindi == KIND_MOVING || kindi == KIND_INLET) { // between steps the stages follow the law's rates
         PetscReal x[3];
         MovingWall(sim, i, t, x, &fi[0], &fi[3]);
       } else {

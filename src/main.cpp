@@ -51,6 +51,7 @@ int main(int argc, char **argv)
   PetscCall(GeometryView(&sim.geo, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(PhysicsView(&sim.ph, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(BodyForceView(&sim.bf, PETSC_VIEWER_STDOUT_WORLD));
+  PetscCall(InOutView(&sim.io, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(DomainView(&sim.dom, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(MonitorInstallSignalHandlers());
   PetscCall(SimRun(&sim));

@@ -80,10 +80,14 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->h    = sim->hfac * sim->geo.dp;
   sim->skin = skin * sim->h;
   PetscCall(PhysicsSetFromOptions(&sim->ph, sim->h, sim->geo.Hmax));
+  PetscCall(InOutSetFromOptions(sim->comm, &sim->geo, sim->ph.kernel.support, &sim->io));
   PetscCall(DomainSetFromOptions(sim->comm, &sim->dom));
   const PetscBool *per = sim->dom.periodic;
   if (!dom_set) { // along a periodic direction the particles' box is the period
-    const PetscReal *b = sim->geo.bbox, pad = sim->ph.kernel.support;
+    PetscReal       b[6];
+    const PetscReal pad = sim->ph.kernel.support;
+    for (PetscInt c = 0; c < 6; c++) b[c] = sim->geo.bbox[c];
+    InOutWidenBox(&sim->io, b, b + 3);
     for (PetscInt d = 0; d < 3; d++) {
       dom[d]     = b[d] - (per[d] ? 0 : pad);
       dom[d + 3] = b[d + 3] + (per[d] ? 0 : pad);
@@ -98,6 +102,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
     PetscCheck(L >= 2 * width, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_periodic %c: the period %g m must be at least twice the halo width (kernel support + skin) %g m", (char)('x' + d), (double)L, (double)width);
   }
   PetscCall(GeometryCheckDomain(sim->comm, &sim->geo, dom, dom + 3));
+  PetscCall(InOutCheckDomain(sim->comm, &sim->io, &sim->geo, dom, dom + 3, per));
   PetscCall(DomainCreate(sim->comm, dom, dom + 3, sim->ph.kernel.support, &sim->dom));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -116,7 +121,10 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   const PetscBool restart = (PetscBool)(sim->ck.restart[0] != 0);
   PetscCall(ParticlesCreate(comm, &sim->sw));
   if (restart) PetscCall(CheckpointLoad(sim, &ri));
-  else PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
+  else {
+    PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
+    PetscCall(InOutCreateParticles(&sim->io, &sim->geo, &sim->ph, &sim->dom, sim->sw));
+  }
   PetscCall(HaloCreate(&sim->halo, sim->ph.kernel.support + sim->skin));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
@@ -219,6 +227,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
 
   PetscFunctionBeginUser;
   PetscCall(SimSyncSwarm(sim));
+  PetscCall(InOutApply(&sim->io, sim->sw, step, t));
   PetscCall(SimBalance(sim));
   PetscCall(DomainMigrate(&sim->dom, sim->sw, step, t));
   PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
@@ -329,6 +338,12 @@ PetscErrorCode SimRun(Sim *sim)
   // run it continues did, so snapshots and probes go on without gaps or duplicates.
   if (!restart) PetscCall(OutputClean(sim->comm, &sim->out));
   PetscCall(ProbesOpen(&sim->probes, sim->comm, restart ? step : -1));
+  {
+    const PetscReal *u;
+    PetscCall(VecGetArrayRead(sim->U, &u));
+    PetscCall(InOutOpen(&sim->io, sim->comm, sim->out.dir, restart ? step : -1, sim->nown, u, sim->own_m, sim->own_kind));
+    PetscCall(VecRestoreArrayRead(sim->U, &u));
+  }
   PetscCall(SimObserve(sim, step, t, PETSC_FALSE));
   while (t < t_end * (1 - 1e-12) && step < max_steps) {
     if (sim->dt_fixed > 0) dt = sim->dt_fixed;
@@ -341,7 +356,13 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(SimApplyMotion(sim, t));
     step++;
     PetscCall(SimCheckStep(sim, step, t, dt, &st));
-    if (st.displacement > 0.5 * sim->skin) PetscCall(SimRebuild(sim, step, t));
+    {
+      const PetscReal *u;
+      PetscCall(VecGetArrayRead(sim->U, &u));
+      PetscCall(InOutCheck(&sim->io, sim->comm, sim->nown, u, sim->own_kind, sim->own_group));
+      PetscCall(VecRestoreArrayRead(sim->U, &u));
+    }
+    if (st.displacement > 0.5 * sim->skin || sim->io.due) PetscCall(SimRebuild(sim, step, t));
     const PetscBool last = (PetscBool)(st.stop || !(t < t_end * (1 - 1e-12) && step < max_steps));
     if (st.stop || st.checkpoint || (last && sim->ck.final) || t >= sim->ck.next * (1 - 1e-12)) PetscCall(CheckpointWrite(sim, step, t, dt));
     PetscCall(SimObserve(sim, step, t, last));
@@ -360,6 +381,12 @@ PetscErrorCode SimRun(Sim *sim)
   getrusage(RUSAGE_SELF, &ru);
   rss = 1024.0 * ru.ru_maxrss;
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  {
+    const PetscReal *u;
+    PetscCall(VecGetArrayRead(sim->U, &u));
+    PetscCall(InOutSummary(&sim->io, sim->comm, sim->nown, u, sim->own_m, sim->own_kind));
+    PetscCall(VecRestoreArrayRead(sim->U, &u));
+  }
   PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
   PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", step - step0, (double)t, w1 - w0, ntot, sim->nrhs, sim->nrebuild, (double)ntot * (step - step0) / (w1 - w0), sim->out.count, sim->dom.removed));
@@ -370,6 +397,7 @@ PetscErrorCode SimDestroy(Sim *sim)
 {
   PetscFunctionBeginUser;
   PetscCall(ProbesDestroy(&sim->probes));
+  PetscCall(InOutDestroy(&sim->io));
   PetscCall(OutputDestroy(&sim->out));
   PetscCall(TSDestroy(&sim->ts));
   PetscCall(VecDestroy(&sim->U));

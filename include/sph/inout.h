@@ -25,6 +25,7 @@
 typedef struct {
   char       name[GEOMETRY_NAME_LEN];
   PetscReal  box[6];  // the buffer zone [m]
+  PetscReal  zone[6]; // box, unbounded along periodic directions (positions drift past the period between rebuilds)
   Motion     motion;  // MOTION_VELOCITY with the ramp: the buffer's law
   PetscInt   axis;    // flow along sign * e_axis
   PetscReal  sign;
@@ -35,7 +36,7 @@ typedef struct {
 
 typedef struct {
   char      name[GEOMETRY_NAME_LEN];
-  PetscReal box[6];
+  PetscReal box[6], zone[6]; // as an inlet's
 } Outlet;
 
 typedef struct {
@@ -43,24 +44,44 @@ typedef struct {
   Inlet      inlet[INOUT_MAX];  // inlet k makes particles of group group0 + k
   Outlet     outlet[INOUT_MAX];
   PetscInt   group0;            // the number of geometry objects
-  PetscReal  dp;
+  PetscReal  dp, support;       // lattice spacing, kernel support [m]
   PetscInt64 next_gid;          // the next new particle's id: ids are never reused
   PetscInt64 injected, removed; // totals since t = 0
   PetscBool  due;               // an event is due at the next rebuild
-  PetscReal  first[2], last[2]; // fluid particles and volume at the run's start and now
+  PetscReal  first[2];          // fluid particles and volume at the run's start
   char       file[PETSC_MAX_PATH_LEN];
   FILE      *fp;                // rank 0: inout.csv
 } InOut;
 
 // Reads -sph_inlets, -sph_outlets and their options; support: the kernel's (a buffer must be
 // at least that deep).
-PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, const char dir[], InOut *io);
+PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, InOut *io);
 // Widens [lo, hi] to hold every inlet box (the default domain).
 void InOutWidenBox(const InOut *io, PetscReal lo[3], PetscReal hi[3]);
-PetscErrorCode InOutCheckDomain(MPI_Comm comm, const InOut *io, const PetscReal lo[3], const PetscReal hi[3]);
+// Inlet boxes inside the domain, flow not along a periodic direction and towards the fluid;
+// outlets not outside the domain; along periodic directions, boxes that span the period. Sets the zones.
+PetscErrorCode InOutCheckDomain(MPI_Comm comm, InOut *io, const Geometry *geo, const PetscReal lo[3], const PetscReal hi[3], const PetscBool periodic[3]);
 PetscErrorCode InOutView(const InOut *io, PetscViewer viewer);
 // A fresh run: the inlets' buffer particles, after the geometry's (ids from geo->count on).
 PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physics *ph, const Domain *dom, DM sw);
+static inline bool InOutInBox(const PetscReal b[6], const PetscReal x[3], PetscReal inset)
+{
+  for (PetscInt d = 0; d < 3; d++)
+    if (!(x[d] >= b[d] + inset && x[d] <= b[d + 3] - inset)) return false;
+  return true;
+}
+// Within a kernel support of an inlet's or an outlet's box. A wall particle there keeps its
+// density: the flow's particles end on one side of it (the inlet buffer's upstream end, the
+// outlet buffer's far end), and the continuity equation would drive its density away from
+// rho0 without bound.
+static inline bool InOutZone(const InOut *io, const PetscReal x[3])
+{
+  for (PetscInt k = 0; k < io->ninlet; k++)
+    if (InOutInBox(io->inlet[k].zone, x, -io->support)) return true;
+  for (PetscInt k = 0; k < io->noutlet; k++)
+    if (InOutInBox(io->outlet[k].zone, x, -io->support)) return true;
+  return false;
+}
 // The motion law of the particles of a group: a geometry object's or an inlet's.
 static inline const Motion *InOutGroupMotion(const InOut *io, const Geometry *geo, PetscInt group)
 {
@@ -75,7 +96,7 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t);
 // Opens inout.csv when the run starts (restart_step >= 0: keeps the rows up to that step) and,
 // on a fresh run, writes the row of step 0. u, m, kind: the owned state (STATE_DOF per
 // particle), masses and kinds.
-PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[]);
+PetscErrorCode InOutOpen(InOut *io, MPI_Comm comm, const char dir[], PetscInt restart_step, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[]);
 PetscErrorCode InOutCheckpointWrite(const InOut *io, PetscViewer viewer);
 // On a restart, after the particles are loaded.
 PetscErrorCode InOutCheckpointRead(InOut *io, DM sw, PetscViewer viewer);

@@ -3,8 +3,9 @@
 #include <petscdmswarm.h>
 #include "sph/compat.h"
 
-// KIND_INLET: an inlet's buffer particle, moved by the inlet's velocity law (inout.h).
-enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3 };
+// KIND_INLET: an inlet's buffer particle, moved by the inlet's velocity law; KIND_OUTLET: an
+// outlet's buffer particle, at the constant velocity it had when it entered (inout.h).
+enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3, KIND_OUTLET = 4 };
 
 // Field names in the swarm (also the dataset names in the HDF5 output).
 #define FIELD_X     "position" // 3 reals

@@ -4,6 +4,7 @@
 #include "sph/geometry.h"
 #include "sph/checkpoint.h"
 #include "sph/halo.h"
+#include "sph/inout.h"
 #include "sph/monitor.h"
 #include "sph/neighbours.h"
 #include "sph/output.h"
@@ -26,6 +27,7 @@ typedef struct {
   PetscInt  cl_layers;     // DMDA cell layers of the local cell grid around the rank's own
   PetscReal imbalance_max; // worst load imbalance seen at a rebuild
   Geometry  geo;
+  InOut     io;            // inlets and outlets (inout.h)
   Physics   ph;
   BodyForceParams bf;      // central gravity (bodyforce.h), besides ph.g
   Domain    dom;
