@@ -82,7 +82,11 @@ PetscErrorCode CheckpointWrite(Sim *sim, PetscInt step, PetscReal t, PetscReal d
   }
   const PetscInt  ivals[] = {step, sim->out.count, sim->dom.removed, ck->count};
   const char     *inames[] = {"step", "output_count", "removed", "checkpoint"};
-  const PetscReal rvals[] = {t, dt, sim->amax, sim->cmax, sim->mumax, sim->mon.dt_first, sim->out.next, sim->probes.next};
+  // The step's maxima are per rank (SimStableTimeStep reduces them): store the global ones,
+  // or a restart on other ranks takes rank 0's and chooses another dt.
+  PetscReal maxima[3] = {sim->amax, sim->cmax, sim->mumax};
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, maxima, 3, MPIU_REAL, MPIU_MAX, sim->comm));
+  const PetscReal rvals[] = {t, dt, maxima[0], maxima[1], maxima[2], sim->mon.dt_first, sim->out.next, sim->probes.next};
   const char     *rnames[] = {"time", "dt", "amax", "cmax", "mumax", "dt_first", "output_next", "probe_next"};
   for (size_t k = 0; k < sizeof(ivals) / sizeof(ivals[0]); k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", inames[k], PETSC_INT, &ivals[k]));
   for (size_t k = 0; k < sizeof(rvals) / sizeof(rvals[0]); k++) PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", rnames[k], PETSC_REAL, &rvals[k]));

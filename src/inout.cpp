@@ -23,21 +23,13 @@ static bool BoxesOverlap(const PetscReal a[6], const PetscReal b[6])
   return true;
 }
 
-// Reads a list of names (-sph_inlets, -sph_outlets); each must be new among the objects and
-// the names already read.
-static PetscErrorCode ReadNames(MPI_Comm comm, const char opt[], const char text[], const Geometry *geo, const InOut *io, char names[][GEOMETRY_NAME_LEN], PetscInt *n)
+// Checks the n names of list (given to option opt: -sph_inlets, -sph_outlets), each new among
+// the objects, the inlets already read and the list, and copies them to names (freeing list's).
+static PetscErrorCode CheckNames(MPI_Comm comm, const char opt[], char *list[], PetscInt n, const Geometry *geo, const InOut *io, char names[][GEOMETRY_NAME_LEN])
 {
-  char     *list[INOUT_MAX + 1];
-  PetscInt  nl = INOUT_MAX + 1;
-  PetscBool set;
-
   PetscFunctionBeginUser;
-  PetscOptionsBegin(comm, NULL, "Inflow and outflow options", NULL);
-  PetscCall(PetscOptionsStringArray(opt, text, NULL, list, &nl, &set));
-  PetscOptionsEnd();
-  *n = set ? nl : 0;
-  PetscCheck(*n <= INOUT_MAX, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s lists more than %d names", opt, INOUT_MAX);
-  for (PetscInt k = 0; k < *n; k++) {
+  PetscCheck(n <= INOUT_MAX, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s lists more than %d names", opt, INOUT_MAX);
+  for (PetscInt k = 0; k < n; k++) {
     PetscBool same = PETSC_FALSE;
     PetscCall(ObjectCheckName(comm, opt, list[k]));
     for (PetscInt g = 0; g < geo->nobj && !same; g++) PetscCall(PetscStrcmp(geo->obj[g].name, list[k], &same));
@@ -59,14 +51,24 @@ static PetscErrorCode CheckBox(MPI_Comm comm, const char name[], const PetscReal
 
 PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal support, InOut *io)
 {
-  char names[INOUT_MAX][GEOMETRY_NAME_LEN];
+  char      names[INOUT_MAX][GEOMETRY_NAME_LEN], *inl[INOUT_MAX + 1], *outl[INOUT_MAX + 1];
+  PetscInt  nin = INOUT_MAX + 1, nout = INOUT_MAX + 1;
+  PetscBool in_set, out_set;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(io, sizeof(*io)));
-  io->group0 = geo->nobj;
-  io->dp     = geo->dp;
+  io->group0  = geo->nobj;
+  io->dp      = geo->dp;
   io->support = support;
-  PetscCall(ReadNames(comm, "-sph_inlets", "Inlets NAME1,NAME2,...; each reads -NAME_box, -NAME_velocity, -NAME_ramp (default: none)", geo, io, names, &io->ninlet));
+  // One block: -help prints a block's title only once, and skips a later block of that title.
+  PetscOptionsBegin(comm, NULL, "Inflow and outflow options", NULL);
+  PetscCall(PetscOptionsStringArray("-sph_inlets", "Inlets NAME1,NAME2,...; each reads -NAME_box, -NAME_velocity, -NAME_ramp (default: none)", NULL, inl, &nin, &in_set));
+  PetscCall(PetscOptionsStringArray("-sph_outlets", "Outlets NAME1,NAME2,...; each reads -NAME_box (default: none)", NULL, outl, &nout, &out_set));
+  PetscOptionsEnd();
+  if (!in_set) nin = 0;
+  if (!out_set) nout = 0;
+  PetscCall(CheckNames(comm, "-sph_inlets", inl, nin, geo, io, names));
+  io->ninlet = nin;
   for (PetscInt k = 0; k < io->ninlet; k++) {
     Inlet    *in = &io->inlet[k];
     char      prefix[GEOMETRY_NAME_LEN + 1];
@@ -100,7 +102,8 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     // A fluid particle at the plane must find buffer particles across its whole kernel support.
     PetscCheck(in->shift >= support * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE, "inlet %s: its buffer is %" PetscInt_FMT " lattice layers (%g m) deep along %c, less than the kernel support %g m: deepen -%s_box", in->name, hi[in->axis] - lo[in->axis] + 1, (double)in->shift, (char)('x' + in->axis), (double)support, in->name);
   }
-  PetscCall(ReadNames(comm, "-sph_outlets", "Outlets NAME1,NAME2,...; each reads -NAME_box (default: none)", geo, io, names, &io->noutlet));
+  PetscCall(CheckNames(comm, "-sph_outlets", outl, nout, geo, io, names));
+  io->noutlet = nout;
   for (PetscInt k = 0; k < io->noutlet; k++) {
     Outlet *out = &io->outlet[k];
     char    prefix[GEOMETRY_NAME_LEN + 1];
@@ -108,7 +111,7 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     PetscCall(PetscStrncpy(out->name, names[k], GEOMETRY_NAME_LEN));
     PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", out->name));
     PetscOptionsBegin(comm, prefix, "Outlet options", NULL);
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m]: fluid particles that enter it are removed (required)", 6, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m], at least kernel support + dp thick: fluid particles that enter it flow on as outlet buffer, and are removed once they leave it (required)", 6, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
     PetscOptionsEnd();
     PetscCall(CheckBox(comm, out->name, out->box));
     // Fluid just short of the outlet must find outlet buffer particles across its kernel support.
@@ -184,7 +187,7 @@ PetscErrorCode InOutView(const InOut *io, PetscViewer viewer)
   }
   for (PetscInt k = 0; k < io->noutlet; k++) {
     const PetscReal *b = io->outlet[k].box;
-    PetscCall(PetscViewerASCIIPrintf(viewer, "outlet %s: fluid particles in [%g, %g] x [%g, %g] x [%g, %g] are removed\n", io->outlet[k].name, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]));
+    PetscCall(PetscViewerASCIIPrintf(viewer, "outlet %s: fluid particles in [%g, %g] x [%g, %g] x [%g, %g] become outlet buffer, removed once they leave it\n", io->outlet[k].name, (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]));
   }
   if (io->ninlet || io->noutlet) PetscCall(PetscViewerASCIIPrintf(viewer, "inflow and outflow counts -> inout.csv in the output directory\n"));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -327,7 +330,8 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
   PetscInt64            converted = 0;
 
   PetscFunctionBeginUser;
-  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
+  // Only when InOutCheck asked: other rebuilds (a restart's among them) leave the particles be.
+  if (!io->due) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));

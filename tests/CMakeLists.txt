@@ -133,3 +133,4 @@ add_test(NAME progress_line COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/te
   ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> -sph_output_interval -1 -sph_checkpoint_final false -sph_output_dir progress_output ${SPH_OPTS})
 set_tests_properties(progress_line PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 include(${CMAKE_CURRENT_SOURCE_DIR}/validation.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/inout.cmake)

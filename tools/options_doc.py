@@ -67,6 +67,12 @@ SHOWCASE = [
     ("bedstep", "bathymetry", "wall", False, "step", "none", ["shape bathymetry", "profile step", "region 0.4,0.2,0.5,0.3", "step_x 0.45", "step_height 0.02"]),
     ("bedfile", "bathymetry", "wall", False, "file", "none", ["shape bathymetry", "profile file", "file " + BED_FILE]),
 ]
+# One inlet and one outlet, clear of the objects: they read their options with their own name
+# as prefix. (name, list option, section title, options without the -NAME_ prefix)
+INOUT = [
+    ("inflow", "sph_inlets", "Inlet options", ["box 0.9,0.4,0.2,0.93,0.5,0.3", "velocity -0.1,0,0", "ramp 0.1"]),
+    ("outflow", "sph_outlets", "Outlet options", ["box 0.95,0.4,0.2,1.0,0.5,0.3"]),
+]
 SHAPES = ["box", "cylinder", "sphere", "bathymetry"]
 PROFILES = ["flat", "slope", "step", "file"]
 MOTIONS = ["none", "velocity", "sine", "rotation", "rotation_sine"]
@@ -75,6 +81,11 @@ MOTIONS = ["none", "velocity", "sine", "rotation", "rotation_sine"]
 def showcase_args():
     args = ["-sph_dp", "0.01", "-sph_objects", ",".join(o[0] for o in SHOWCASE)]
     for name, *_, opts in SHOWCASE:
+        for o in opts:
+            key, value = o.split(" ", 1)
+            args += ["-%s_%s" % (name, key), value]
+    for name, option, _, opts in INOUT:
+        args += ["-" + option, name]
         for o in opts:
             key, value = o.split(" ", 1)
             args += ["-%s_%s" % (name, key), value]
@@ -173,7 +184,7 @@ def object_of(name, objects):
 
 def object_rows(sections):
     """Per section title: rows (suffix, option, objects that read it) from the showcase -help."""
-    names = [o[0] for o in SHOWCASE]
+    names = [o[0] for o in SHOWCASE] + [o[0] for o in INOUT]
     out = {}
     for title, opts in sections:
         for opt in opts:
@@ -329,7 +340,18 @@ def generate(sph, mpiexec=None):
         w("")
         w("## %s" % title)
         w("")
-        if title in objrows:
+        inout = [o for o in INOUT if o[2] == title]
+        if inout:
+            name, option = inout[0][0], inout[0][1]
+            what = "inlet" if option == "sph_inlets" else "outlet"
+            w("Each %s NAME listed in `-%s` reads these options with the prefix `NAME_` (docs/model.md," % (what, option))
+            w("\"Inflow and outflow\").")
+            w("")
+            w("| Option | Default | Description |")
+            w("|---|---|---|")
+            for suffix, opt, _ in objrows[title]:
+                w("| `-NAME_%s %s` | %s | %s |" % (suffix, value_tag(opt), md(default_cell(opt)), description(opt)))
+        elif title in objrows:
             motion = any(r[0] == "motion" for r in objrows[title])
             if motion:
                 w("Walls (`-NAME_kind wall`, and bathymetries) read `-NAME_motion`; each law then reads its own")

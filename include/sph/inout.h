@@ -5,17 +5,18 @@
 //       -NAME_velocity U,V,W                     inflow velocity, along x, y or z (required)
 //       -NAME_ramp T                             the velocity grows as (1 - cos(pi t/T))/2 (default 0)
 //   -sph_outlets out1,... outlet NAME reads
-//       -NAME_box xmin,ymin,zmin,xmax,ymax,zmax  fluid particles that enter it are removed (required)
+//       -NAME_box xmin,ymin,zmin,xmax,ymax,zmax  its buffer zone (required)
 // Buffer method: the inlet's box is filled with buffer particles (KIND_INLET) on the lattice,
-// moved by the inlet's velocity law like a moving wall (their density follows the continuity
-// equation, as a wall's does). The box face the velocity points at is the inflow plane: a buffer
-// particle that crosses it becomes a fluid particle, and a new buffer particle, with a new id,
-// takes its place one buffer depth upstream, so the buffer stays a regular lattice. Fluid
-// particles inside an outlet's box are removed.
+// moved by the inlet's velocity law like a moving wall, at their initial density. The box face
+// the velocity points at is the inflow plane: a buffer particle that crosses it becomes a fluid
+// particle, and a new buffer particle, with a new id, takes its place one buffer depth
+// upstream, so the buffer stays a regular lattice. A fluid particle in an outlet's box becomes
+// an outlet buffer particle (KIND_OUTLET), which flows on as fluid but is not counted as fluid,
+// and is removed once it has left the box.
 // These events are handled at rebuilds (the state vector is remade there), and a rebuild is
-// forced after any step at whose end a buffer particle has crossed its plane, or, in a case
-// without inlets, a fluid particle is more than dp inside an outlet: so when a particle is
-// injected or removed depends on the state alone, not on the ranks nor on a restart.
+// forced after any step at whose end a buffer particle has crossed its plane, a fluid particle
+// is more than dp inside an outlet, or an outlet particle has left its box: so when a particle
+// is injected or removed depends on the state alone, not on the ranks nor on a restart.
 // Counts go to <output dir>/inout.csv at every such event and into the run's summary.
 #include "sph/geometry.h"
 #include "sph/probes.h"
@@ -89,9 +90,9 @@ static inline const Motion *InOutGroupMotion(const InOut *io, const Geometry *ge
 }
 // After a step: sets io->due (collective) from the owned state u and the kinds and groups.
 PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[]);
-// At a rebuild, with the swarm's fields current: if an event is due, injects and removes
-// particles (new ones may lie in another rank's cells: the migration that follows moves them)
-// and writes a row of inout.csv.
+// At a rebuild, with the swarm's fields current: if InOutCheck found an event due, injects,
+// converts and removes particles (new ones may lie in another rank's cells: the migration that
+// follows moves them) and writes a row of inout.csv.
 PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t);
 // Opens inout.csv when the run starts (restart_step >= 0: keeps the rows up to that step) and,
 // on a fresh run, writes the row of step 0. u, m, kind: the owned state (STATE_DOF per
