@@ -115,7 +115,9 @@ PetscErrorCode SimPrintProgress(Sim *sim, PetscInt step, PetscReal t, PetscReal 
   PetscCall(DMSwarmGetSize(sim->sw, &n));
   const PetscReal elapsed = now - sim->mon.w_start, rate = (step - sim->mon.step_start) / elapsed;
   const PetscReal eta     = t > sim->mon.t_start ? (t_end - t) * elapsed / (t - sim->mon.t_start) : 0;
-  PetscCall(PetscPrintf(sim->comm, "step %" PetscInt_FMT "  t = %.6g / %.6g s (%.1f%%)  dt = %.3e s  %" PetscInt_FMT " particles  %.3e particle-steps/s  elapsed %.1f s  ETA %.1f s\n", step, (double)t, (double)t_end, (double)(100 * t / t_end), (double)dt, n, (double)(rate * n), (double)elapsed, (double)eta));
+  char inout[96] = "";
+  if (sim->io.ninlet || sim->io.noutlet) PetscCall(PetscSNPrintf(inout, sizeof(inout), "  injected %" PetscInt64_FMT "  removed by outlets %" PetscInt64_FMT, sim->io.injected, sim->io.removed));
+  PetscCall(PetscPrintf(sim->comm, "step %" PetscInt_FMT "  t = %.6g / %.6g s (%.1f%%)  dt = %.3e s  %" PetscInt_FMT " particles  %.3e particle-steps/s  elapsed %.1f s  ETA %.1f s%s\n", step, (double)t, (double)t_end, (double)(100 * t / t_end), (double)dt, n, (double)(rate * n), (double)elapsed, (double)eta, inout));
   sim->mon.w_last = now;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

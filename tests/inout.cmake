@@ -5,7 +5,11 @@ set(INOUT_CHECK ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inout.py --lengt
 # 3 flow-through times on 1 rank, 2 on 3 ranks (the first is the start-up, left out): the mean
 # fluid volume of each later one within 2 % of the initial, as many particles removed as
 # injected, every particle accounted for, new ids unique and never reused.
-sph_mpi_test(inout_channel_np1 1 $<TARGET_FILE:sph> ${INOUT_CASE} -ts_max_time 1.44 -sph_output_dir inout_np1)
+# The counts also in the progress lines (one a second here) and the summary.
+add_test(NAME inout_channel_np1 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py
+  --regex "ETA [0-9.]+ s  injected [0-9]+  removed by outlets [0-9]+" --regex "inflow and outflow: [0-9]+ particles injected, [0-9]+ removed; fluid particles 864 -> [0-9]+"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> ${INOUT_CASE} -ts_max_time 1.44 -sph_output_dir inout_np1 -sph_monitor 1 ${SPH_OPTS})
+set_tests_properties(inout_channel_np1 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 sph_mpi_test(inout_channel_np3 3 $<TARGET_FILE:sph> ${INOUT_CASE} -ts_max_time 0.96 -sph_output_dir inout_np3)
 set_tests_properties(inout_channel_np1 PROPERTIES FIXTURES_SETUP inout_np1)
 set_tests_properties(inout_channel_np3 PROPERTIES FIXTURES_SETUP inout_np3)

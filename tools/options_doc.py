@@ -293,11 +293,19 @@ def generate(sph, mpiexec=None):
                 order.append(title)
                 seen.add(title)
     last_obj = max([i for i, t in enumerate(order) if t in objrows] or [order.index("Geometry options") if "Geometry options" in order else 0])
+    inout_titles = [o[2] for o in INOUT]
     for title in objrows:
-        if title not in seen:
+        if title not in seen and title not in inout_titles:
             last_obj += 1
             order.insert(last_obj, title)
             seen.add(title)
+    # The inlets' and outlets' own options after the section that lists them.
+    at = order.index("Inflow and outflow options") + 1 if "Inflow and outflow options" in order else len(order)
+    for title in inout_titles:
+        if title in objrows and title not in seen:
+            order.insert(at, title)
+            seen.add(title)
+            at += 1
     sph_opts = {}
     for title, opts in sections:
         if title in objrows:
