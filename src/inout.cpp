@@ -270,21 +270,16 @@ static bool InOutlet(const InOut *io, const PetscReal x[3], PetscReal inset)
   return false;
 }
 
-PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[])
+PetscReal InOutDue(const InOut *io, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[])
 {
-  PetscBool due = PETSC_FALSE;
-
-  PetscFunctionBeginUser;
-  if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
-  for (PetscInt i = 0; i < n && !due; i++) {
+  if (!io->ninlet && !io->noutlet) return 0;
+  for (PetscInt i = 0; i < n; i++) {
     const PetscReal *x = &u[STATE_DOF * i];
-    if (kind[i] == KIND_INLET) due = (PetscBool)Crossed(&io->inlet[group[i] - io->group0], x);
-    // dp deep in: the outlet's buffer then always starts within dp of its face.
-    else if (kind[i] == KIND_FLUID) due = (PetscBool)InOutlet(io, x, io->dp);
-    else if (kind[i] == KIND_OUTLET) due = (PetscBool)!InOutlet(io, x, 0);
+    if (kind[i] == KIND_INLET && Crossed(&io->inlet[group[i] - io->group0], x)) return 1;
+    if (kind[i] == KIND_FLUID && InOutlet(io, x, 0)) return 1;
+    if (kind[i] == KIND_OUTLET && !InOutlet(io, x, 0)) return 1;
   }
-  PetscCall(MPIU_Allreduce(&due, &io->due, 1, MPIU_BOOL, MPI_LOR, comm));
-  PetscFunctionReturn(PETSC_SUCCESS);
+  return 0;
 }
 
 // Over the ranks: fluid particles, their mass and volume sum m/rho, inlet and outlet buffer
@@ -330,7 +325,7 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
   PetscInt64            converted = 0;
 
   PetscFunctionBeginUser;
-  // Only when InOutCheck asked: other rebuilds (a restart's among them) leave the particles be.
+  // Only when an event is due: other rebuilds (a restart's among them) leave the particles be.
   if (!io->due) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));

@@ -59,8 +59,9 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   PetscCall(PetscTime(&now));
-  PetscReal loc[5] = {0, 0, 0, (PetscReal)stop_signal, 0}, glob[5];
+  PetscReal loc[6] = {0, 0, 0, (PetscReal)stop_signal, 0, 0}, glob[6];
   PetscCall(VecGetArrayRead(sim->U, &u));
+  loc[5] = InOutDue(&sim->io, sim->nown, u, sim->own_kind, sim->own_group);
   for (PetscInt i = 0; i < sim->nown; i++) {
     const PetscReal *ui = &u[STATE_DOF * i];
     PetscReal        d2 = 0;
@@ -73,7 +74,7 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
     loc[2] = now - sim->mon.w_last;
     loc[4] = now - sim->ck.w_last;
   }
-  PetscCall(MPIU_Allreduce(loc, glob, 5, MPIU_REAL, MPI_MAX, sim->comm));
+  PetscCall(MPIU_Allreduce(loc, glob, 6, MPIU_REAL, MPI_MAX, sim->comm));
   if (glob[1] > 0) {
     char              msg[512];
     const PetscMPIInt who = size - (PetscMPIInt)glob[1];
@@ -102,6 +103,7 @@ PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, 
   st->progress_due = (PetscBool)(sim->mon.interval > 0 && glob[2] >= sim->mon.interval);
   st->stop         = (PetscBool)(glob[3] != 0);
   st->checkpoint   = (PetscBool)(sim->ck.walltime > 0 && glob[4] >= sim->ck.walltime);
+  sim->io.due      = (PetscBool)(glob[5] > 0);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -356,12 +356,6 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(SimApplyMotion(sim, t));
     step++;
     PetscCall(SimCheckStep(sim, step, t, dt, &st));
-    {
-      const PetscReal *u;
-      PetscCall(VecGetArrayRead(sim->U, &u));
-      PetscCall(InOutCheck(&sim->io, sim->comm, sim->nown, u, sim->own_kind, sim->own_group));
-      PetscCall(VecRestoreArrayRead(sim->U, &u));
-    }
     if (st.displacement > 0.5 * sim->skin || sim->io.due) PetscCall(SimRebuild(sim, step, t));
     const PetscBool last = (PetscBool)(st.stop || !(t < t_end * (1 - 1e-12) && step < max_steps));
     if (st.stop || st.checkpoint || (last && sim->ck.final) || t >= sim->ck.next * (1 - 1e-12)) PetscCall(CheckpointWrite(sim, step, t, dt));

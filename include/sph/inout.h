@@ -15,7 +15,7 @@
 // and is removed once it has left the box.
 // These events are handled at rebuilds (the state vector is remade there), and a rebuild is
 // forced after any step at whose end a buffer particle has crossed its plane, a fluid particle
-// is more than dp inside an outlet, or an outlet particle has left its box: so when a particle
+// is inside an outlet, or an outlet particle has left its box: so when a particle
 // is injected or removed depends on the state alone, not on the ranks nor on a restart.
 // Counts go to <output dir>/inout.csv at every such event and into the run's summary.
 #include "sph/geometry.h"
@@ -88,9 +88,11 @@ static inline const Motion *InOutGroupMotion(const InOut *io, const Geometry *ge
 {
   return group < geo->nobj ? &geo->obj[group].motion : &io->inlet[group - geo->nobj].motion;
 }
-// After a step: sets io->due (collective) from the owned state u and the kinds and groups.
-PetscErrorCode InOutCheck(InOut *io, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[]);
-// At a rebuild, with the swarm's fields current: if InOutCheck found an event due, injects,
+// After a step, from the owned state u and the kinds and groups: 1 if this rank has an event
+// due (a buffer particle across its plane, a fluid particle inside an outlet, an outlet
+// particle out of its box), else 0. SimCheckStep reduces it over the ranks into io->due.
+PetscReal InOutDue(const InOut *io, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[]);
+// At a rebuild, with the swarm's fields current: if an event is due (io->due), injects,
 // converts and removes particles (new ones may lie in another rank's cells: the migration that
 // follows moves them) and writes a row of inout.csv.
 PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t);
