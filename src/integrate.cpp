@@ -104,7 +104,6 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0};
       const bool     fluid = kindi == KIND_FLUID || kindi == KIND_OUTLET; // an outlet's buffer flows on as fluid
       if (kindi != KIND_INLET && (kindi != KIND_WALL || near_active)) { // an inlet's buffer follows its law alone
-
         CellListForNeighbours(cl, s, c, ph->kernel.support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
           if (kindi == KIND_WALL && w->kind[t] == KIND_WALL) return; // fixed walls: no relative motion
           const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
