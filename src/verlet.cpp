@@ -220,3 +220,21 @@ PetscErrorCode SimHistoryFromSwarm(Sim *sim)
   PetscCall(TSSPHVerletSetHistory(sim->ts, sim->history, sim->history_dt));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+// A particle made between steps (an inlet's new buffer particle) has no previous step: its
+// history is its present v and rho, so that its next step starts from them.
+PetscErrorCode SimHistoryStart(Sim *sim, PetscInt64 gid0)
+{
+  ParticleFields f;
+
+  PetscFunctionBeginUser;
+  if (!sim->history) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(ParticlesGetFields(sim->sw, &f));
+  for (PetscInt i = 0; i < f.n; i++)
+    if (f.gid[i] >= gid0) {
+      for (PetscInt d = 0; d < 3; d++) f.prev[4 * i + d] = f.v[3 * i + d];
+      f.prev[4 * i + 3] = f.rho[i];
+    }
+  PetscCall(ParticlesRestoreFields(sim->sw, &f));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -4,6 +4,7 @@
 #include "sph/geometry.h"
 #include "sph/checkpoint.h"
 #include "sph/halo.h"
+#include "sph/inout.h"
 #include "sph/monitor.h"
 #include "sph/neighbours.h"
 #include "sph/output.h"
@@ -26,6 +27,7 @@ typedef struct {
   PetscInt  cl_layers;     // DMDA cell layers of the local cell grid around the rank's own
   PetscReal imbalance_max; // worst load imbalance seen at a rebuild
   Geometry  geo;
+  InOut     io;            // inlets and outlets (inout.h)
   Physics   ph;
   BodyForceParams bf;      // central gravity (bodyforce.h), besides ph.g
   Domain    dom;
@@ -66,6 +68,7 @@ PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t);             // moving wall
 PetscErrorCode SimSyncSwarm(Sim *sim);                            // U -> swarm fields, pressure
 PetscErrorCode SimHistoryToSwarm(Sim *sim);                       // Verlet history -> FIELD_PREV (verlet.cpp)
 PetscErrorCode SimHistoryFromSwarm(Sim *sim);                     // FIELD_PREV -> the TS's Verlet history
+PetscErrorCode SimHistoryStart(Sim *sim, PetscInt64 gid0);        // particles of id >= gid0 are new: their history is their state
 PetscErrorCode SimStableTimeStep(Sim *sim, PetscReal *dt);        // CFL step from the last RHS maxima
 PetscErrorCode SimCheckStep(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, StepStatus *st); // health, displacement, progress
 PetscErrorCode SimPrintProgress(Sim *sim, PetscInt step, PetscReal t, PetscReal dt, PetscReal t_end);
