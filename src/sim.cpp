@@ -4,6 +4,7 @@
 #include "sph/verlet.h"
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sys/resource.h>
 #ifdef _OPENMP
   #include <omp.h>
@@ -86,7 +87,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
-  PetscCall(PetscOptionsInt("-sph_threads", "OpenMP threads per rank for the pair loop (default: OMP_NUM_THREADS)", NULL, threads, &threads, &threads_set));
+  PetscCall(PetscOptionsInt("-sph_threads", "OpenMP threads per rank for the pair loop (default: OMP_NUM_THREADS, else all cores on 1 rank and 1 per rank on several)", NULL, threads, &threads, &threads_set));
   PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = kernel support + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
   PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by the kernel support, and by its height above)", NULL, dom, &nd, &dom_set));
   PetscOptionsEnd();
@@ -97,6 +98,12 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscCheck(!threads_set || threads >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_threads %" PetscInt_FMT " must be at least 1", threads);
 #ifdef _OPENMP
   if (threads_set) omp_set_num_threads((int)threads);
+  else if (!getenv("OMP_NUM_THREADS")) {
+    // Several ranks usually share a node's cores: one thread each unless asked for more.
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(sim->comm, &size));
+    if (size > 1) omp_set_num_threads(1);
+  }
 #else
   PetscCheck(!threads_set || threads == 1, sim->comm, PETSC_ERR_SUP, "-sph_threads %" PetscInt_FMT ": sph was built without OpenMP", threads);
 #endif
