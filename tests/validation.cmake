@@ -36,6 +36,18 @@ sph_validation_check(validation_cube_energy validation_cube ${SPH_VALIDATE} ener
 # depth against 4H/c0 (within 15 %). Known misses at this size: speed and period.
 sph_validation_run(validation_still_run 2 validation_still -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_output_interval 0 -sph_output_dir validation_still)
 sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} still-water validation_still --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still/still_water.png)
+# The same tank with density diffusion (Fourtakas et al.; delta = 0.1): the pressure noise, the
+# standard deviation of p - rho0 g (H - z) over the fluid particles in the snapshot at t = 1 s,
+# must be at least 3 times lower than without (issue 8).
+sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
+sph_validation_check(validation_still_noise "validation_still;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
+# The column without side walls (periodic along x and y): the start-up period against 4H/c0
+# (within 15 %; the walled tank above misses it), and, with density diffusion, which damps the
+# start-up oscillation, the rest criterion too. Without it the oscillation persists: speed is a miss.
+sph_validation_run(validation_still_periodic_run 2 validation_still_periodic -options_file ${SPH_CASES}/still_water_periodic.opts -sph_output_dir validation_still_periodic)
+sph_validation_check(validation_still_periodic_check validation_still_periodic ${SPH_VALIDATE} still-water validation_still_periodic --depth 0.1 --settle 0.8 --report-only speed --plot validation_still_periodic/still_water.png)
+sph_validation_run(validation_still_periodic_fourtakas_run 2 validation_still_periodic_fourtakas -options_file ${SPH_CASES}/still_water_periodic.opts -sph_delta_sph fourtakas -sph_output_dir validation_still_periodic_fourtakas)
+sph_validation_check(validation_still_periodic_fourtakas_check validation_still_periodic_fourtakas ${SPH_VALIDATE} still-water validation_still_periodic_fourtakas --depth 0.1 --settle 0.8 --plot validation_still_periodic_fourtakas/still_water.png)
 
 # Central gravity: a cube of water collapses into a ball; its centre of mass stays within dp of
 # the centre, no particle goes beyond the cube's corners, energy does not grow.
@@ -48,6 +60,18 @@ foreach(alpha 0.05 0.2)
   sph_validation_run(validation_dambreak_alpha${alpha}_run 2 validation_dambreak_alpha -options_file ${SPH_CASES}/dam_break_ci.opts -sph_alpha ${alpha} -sph_output_interval 0 -sph_checkpoint_final false -sph_output_dir validation_dambreak_alpha${alpha})
 endforeach()
 sph_validation_check(validation_dambreak_alpha "dambreak;validation_dambreak_alpha" ${SPH_VALIDATE} alpha validation_dambreak_alpha0.05:0.05 dambreak_ci:0.1 validation_dambreak_alpha0.2:0.2 --a 0.05715 --T 2.5 --plot validation_dambreak_alpha0.2/front_alpha.png)
+# Dam break at CI resolution with density diffusion (fourtakas, delta = 0.1) and with the Wendland
+# C2 kernel (at its working h = 1.2 dp, docs/model.md): the surge front within the bound of
+# dambreak_front (RMS of Z at most 0.25 against Martin & Moyce or Koshizuka & Oka; issue 8).
+foreach(variant fourtakas wendland)
+  if(variant STREQUAL fourtakas)
+    set(opts -sph_delta_sph fourtakas)
+  else()
+    set(opts -sph_kernel wendland -sph_hfac 1.2)
+  endif()
+  sph_validation_run(validation_dambreak_${variant}_run 2 validation_dambreak_${variant} -options_file ${SPH_CASES}/dam_break_ci.opts ${opts} -sph_output_interval 0 -sph_checkpoint_final false -sph_output_dir validation_dambreak_${variant})
+  sph_validation_check(validation_dambreak_${variant}_front validation_dambreak_${variant} ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py validation_dambreak_${variant}/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot validation_dambreak_${variant}/front.png)
+endforeach()
 
 # Mixing tank at dp = 0.02 for 1 s: particles, count and mass conserved; the fluid's angular
 # momentum about the stirrer's axis has the stirrer's sign, grows, stays below rigid rotation.

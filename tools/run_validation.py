@@ -4,6 +4,7 @@
   tools/run_validation.py                    # every case at CI size (as tests/validation.cmake)
   tools/run_validation.py cube still         # some of them
   tools/run_validation.py --size full waves  # the larger resolution of docs/validation.md
+  tools/run_validation.py --size periodic still waves  # without side walls (periodic across)
   tools/run_validation.py --img docs/img     # the plots into docs/img (default: OUT/img)
 
 Cases: cube (crashed cube), cube_euler (the same with explicit Euler: it blows up, the check
@@ -44,6 +45,8 @@ CASES = {
                   "-sph_gauge_pressure", "0.2,0.2,0.02,0.2,0.2,0.035,0.2,0.2,0.05,0.2,0.2,0.065,0.2,0.2,0.08", "-sph_gauge_height", "0.2,0.2",
                   "-ts_max_time", "0.3", "-sph_output_interval", "0"],
                  ["still-water", "{d}", "--depth", "0.1", "--settle", "0.25", "--report-only", "speed,period,pressure"]),
+        # No side walls: the column periodic along x and y (still_water_periodic.opts, dp = H/10).
+        "periodic": (["-options_file", f"{C}/still_water_periodic.opts"], ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8", "--report-only", "speed"]),
     },
     "central": {
         "ci": (["-options_file", f"{C}/central_gravity.opts", "-sph_dp", "0.008", "-sph_central_rmin", "0.0192", "-ts_max_time", "0.2"],
@@ -53,9 +56,12 @@ CASES = {
     "waves": {
         # The short flume at dp = 0.02 (10 particles over the depth) and 0.015 (13).
         "ci": (["-options_file", f"{C}/wave_flume_short.opts"],
-               ["waves", "{d}", "--depth", "0.2", "--period", "1", "--stroke", "0.04", "--window", "2.6,4", "--report-only", "speed,height"]),
+               ["waves", "{d}", "--depth", "0.2", "--period", "1", "--stroke", "0.04", "--window", "2.6,4", "--flume-length", "2.5", "--report-only", "speed,height"]),
         "full": (["-options_file", f"{C}/wave_flume_short.opts", "-sph_dp", "0.015"],
-                 ["waves", "{d}", "--depth", "0.195", "--period", "1", "--stroke", "0.04", "--window", "2.6,4", "--report-only", "speed,height"]),
+                 ["waves", "{d}", "--depth", "0.195", "--period", "1", "--stroke", "0.04", "--window", "2.6,4", "--flume-length", "2.5", "--report-only", "speed,height"]),
+        # No side walls: periodic across the flume (wave_flume_periodic.opts, dp = 0.02).
+        "periodic": (["-options_file", f"{C}/wave_flume_periodic.opts"],
+                     ["waves", "{d}", "--depth", "0.2", "--period", "1", "--stroke", "0.04", "--window", "2.6,4", "--flume-length", "2.5", "--report-only", "speed,height"]),
     },
     "mixing": {
         "ci": (["-options_file", f"{C}/mixing_tank.opts", "-sph_dp", "0.02", "-ts_max_time", "1", "-sph_output_interval", "0.25", "-sph_probe_interval", "0.01",
@@ -72,7 +78,7 @@ ORDER = ["cube", "cube_euler", "still", "central", "alpha", "hdp", "waves", "mix
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("cases", nargs="*", help=f"of {', '.join(ORDER)} (default: all but hdp and waves)")
-ap.add_argument("--size", default="ci", help="ci, full (or wide for still)")
+ap.add_argument("--size", default="ci", help="ci, full (or wide for still; periodic for still and waves)")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--sph", default=os.path.join(ROOT, "build", "sph"))
 ap.add_argument("--mpiexec", default="mpiexec")

@@ -3,9 +3,11 @@
 
     validate.py energy       DIR [--floor 0] [--max-growth 0.01]                 (crashed cube)
     validate.py still-water  DIR --depth H [--c0 C] [--settle T]                 (tank at rest)
+    validate.py pressure-noise REF DIR --depth H [--min-ratio R]                (tank at rest, delta-SPH)
     validate.py central      DIR --dp DP --G G --rmin R [--center x,y,z]          (central gravity)
     validate.py alpha        DIR:ALPHA DIR:ALPHA ... --a A --T T                 (dam-break alpha sweep)
     validate.py waves        DIR --depth H --period T --stroke S --window t1,t2  (piston wave maker)
+                             [--flume-length L]  (also fit linear theory's record: is the window clean?)
     validate.py mixing       DIR --omega W --ramp R --axis x,y                   (stirred tank)
     validate.py profile      DIR --flow poiseuille|couette --d D ...            (channel flows)
 
@@ -66,14 +68,14 @@ def column(names, data, name):
     return data[:, names.index(name)]
 
 
-def snapshots(d):
+def snapshots(d, fields=("position", "velocity", "mass", "kind", "id")):
     """[(time, dict of datasets)] of the snapshots of folder d, in time order (needs h5py)."""
     import h5py
 
     out = []
     for f in sorted(glob.glob(os.path.join(d, "particles_*.h5"))):
         with h5py.File(f, "r") as h:
-            out.append((float(np.ravel(h.attrs["time"])[0]), {k: h[k][()] for k in ("position", "velocity", "mass", "kind", "id")}))
+            out.append((float(np.ravel(h.attrs["time"])[0]), {k: h[k][()] for k in fields}))
     if not out:
         raise InputError(f"no snapshots particles_*.h5 in {d}")
     return sorted(out, key=lambda s: s[0])
@@ -282,6 +284,62 @@ def cmd_still_water(a, rep):
 
 
 # ---------------------------------------------------------------------------------------------
+# Still water: the pressure noise of two runs (without and with density diffusion)
+
+
+def hydrostatic_residual(d, H, g, rho0, dp, time, tol):
+    """(snapshot time, z, p - rho0 g (H - z), layer index) of the fluid particles in the snapshot of
+    folder d within tol of `time` (None: the last one); the layers are z = (k + 1/2) dp, the lattice's.
+    (A snapshot is written at the first step past its time.)"""
+    snaps = snapshots(d, ("position", "kind", "pressure"))
+    ts, s = snaps[-1] if time is None else min(snaps, key=lambda ts_s: abs(ts_s[0] - time))
+    if time is not None and abs(ts - time) > tol:
+        raise InputError(f"{d}: no snapshot within {tol:g} s of t = {time:g} s (nearest {ts:g} s)")
+    fl = s["kind"] == 0
+    z = s["position"][fl, 2]
+    return ts, z, s["pressure"][fl] - rho0 * g * (H - z), np.floor(z / dp).astype(int)
+
+
+def noise_parts(r, layer):
+    """(std of r, std of its layer means over the particles, std of r about its layer's mean)."""
+    ks, inv = np.unique(layer, return_inverse=True)
+    means = np.array([r[layer == k].mean() for k in ks])[inv]
+    return float(r.std()), float(means.std()), float((r - means).std())
+
+
+def cmd_pressure_noise(a, rep):
+    # The noise is the standard deviation, over the fluid particles of one snapshot, of the
+    # particles' pressures about the hydrostatic p = rho0 g (H - z); both runs at the same time.
+    ts, z0, r0, l0 = hydrostatic_residual(a.ref, a.depth, a.g, a.rho0, a.dp, a.time, a.time_tol)
+    t1, z1, r1, l1 = hydrostatic_residual(a.dir, a.depth, a.g, a.rho0, a.dp, ts, a.time_tol)
+    scale = a.rho0 * a.g * a.depth
+    rep.info(f"snapshots at t = {ts:.5g} and {t1:.5g} s; H = {a.depth:g} m, rho0 g H = {scale:.6g} Pa; std = standard deviation of p - rho0 g (H - z) over the fluid particles,")
+    rep.info("split into the spread of the layer means (layers of height dp: the profile's error) and the spread about them (particle to particle)")
+    parts = []
+    for label, d, r, l in (("reference", a.ref, r0, l0), ("compared", a.dir, r1, l1)):
+        s, sl, sp = noise_parts(r, l)
+        parts.append((s, sl, sp))
+        rep.info(f"  {label} ({d}): {len(r)} fluid particles, std {s:.3g} Pa = {s / scale * 100:.2f} % of rho0 g H "
+                 f"(layer means {sl:.3g} Pa, within the layers {sp:.3g} Pa), mean {r.mean():+.3g} Pa, largest |.| {abs(r).max():.3g} Pa")
+    ratio = parts[0][0] / parts[1][0] if parts[1][0] > 0 else float("inf")
+    within = parts[0][2] / parts[1][2] if parts[1][2] > 0 else float("inf")
+    rep.check("ratio", ratio >= a.min_ratio, f"pressure noise (std) {parts[0][0]:.3g} Pa / {parts[1][0]:.3g} Pa: {ratio:.2f} times lower (at least {a.min_ratio:g})")
+    rep.info(f"  (particle-to-particle part alone: {parts[0][2]:.3g} / {parts[1][2]:.3g} Pa, {within:.2f} times lower)")
+    if a.plot:
+        plt = pyplot()
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.plot(r0, z0, ".", ms=3, alpha=0.6, label=f"{a.ref_label}: std {parts[0][0]:.3g} Pa")
+        ax.plot(r1, z1, ".", ms=3, alpha=0.6, label=f"{a.label}: std {parts[1][0]:.3g} Pa")
+        ax.axvline(0, color="k", lw=1)
+        ax.set_xlabel(r"$p - \rho_0 g (H - z)$ [Pa]")
+        ax.set_ylabel("z [m]")
+        ax.set_title(a.title or f"Still water, t = {ts:g} s: pressure noise {ratio:.2f} times lower")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, a.plot)
+
+
+# ---------------------------------------------------------------------------------------------
 # Central gravity
 
 
@@ -404,13 +462,51 @@ def dispersion_k(omega, H, g):
     return k
 
 
+def harmonic_fit(t, Y, omega):
+    """(amplitudes, phases unwrapped along the columns, RMS residuals) of the least-squares fits
+    y = A cos(omega t - phi) + C of each column y of Y (samples at times t)."""
+    M = np.stack([np.cos(omega * t), np.sin(omega * t), np.ones_like(t)], axis=1)
+    coef, *_ = np.linalg.lstsq(M, Y, rcond=None)
+    resid = np.sqrt(np.mean((M @ coef - Y) ** 2, axis=0))
+    return np.hypot(coef[0], coef[1]), np.unwrap(np.arctan2(coef[1], coef[0])), resid  # phi grows with x
+
+
+def piston_transfer(k, H):
+    """Wave height over stroke of a piston wave maker in depth H, at wavenumber k (linear theory)."""
+    kh2 = 2 * k * H
+    return 2 * (np.cosh(kh2) - 1) / (np.sinh(kh2) + kh2)
+
+
+def linear_waves(xs, t, H, g, Tp, amplitude, ramp, length, reflected=True):
+    """Surface elevation eta(x, t) [len(t), len(xs)] of linear theory for the piston's motion as sph
+    moves it, X = amplitude r(t) sin(2 pi t/Tp) with the ramp r = (1 - cos(pi t/ramp))/2: every
+    frequency of X makes a progressive wave (height/stroke from the transfer function, eta in phase
+    with the piston's velocity, k from the dispersion relation); with `reflected`, the end wall
+    at x = length adds its mirror image, a wave from x = 2 length. The record is zero-padded to
+    16 times its length, so the FFT's periodic images arrive long after it ends."""
+    dt = t[1] - t[0]
+    n = 16 * len(t)
+    tt = np.arange(n) * dt
+    r = np.where(tt < ramp, 0.5 * (1 - np.cos(np.pi * np.minimum(tt, ramp) / max(ramp, 1e-300))), 1.0) if ramp > 0 else np.ones(n)
+    X = np.where(tt <= t[-1], amplitude * r * np.sin(2 * np.pi * tt / Tp), 0.0)
+    Xf = np.fft.rfft(X)
+    om = 2 * np.pi * np.fft.rfftfreq(n, dt)
+    deep = om * om * H / g > 10  # tanh(kH) = 1 to 4e-9: k = omega^2/g
+    k = np.array([w * w / g if dw else dispersion_k(w, H, g) if w > 0 else 0.0 for w, dw in zip(om, deep)])
+    tf = np.where(om > 0, piston_transfer(np.clip(k, 1e-12, 25 / H), H), 0.0)  # 2 from kH = 25 on
+    eta = np.empty((len(t), len(xs)))
+    for j, x in enumerate(xs):
+        phase = np.exp(-1j * k * x) + (np.exp(-1j * k * (2 * length - x)) if reflected else 0)
+        eta[:, j] = np.fft.irfft(1j * tf * Xf * phase, n)[: len(t)]
+    return eta
+
+
 def cmd_waves(a, rep):
     H, g, Tp, S = a.depth, a.g, a.period, a.stroke
     omega = 2 * math.pi / Tp
     k = dispersion_k(omega, H, g)
     c_th = omega / k
-    kh2 = 2 * k * H
-    height_th = S * 2 * (math.cosh(kh2) - 1) / (math.sinh(kh2) + kh2)
+    height_th = S * float(piston_transfer(k, H))
     names, d = read_csv(os.path.join(a.dir, "gauge_height.csv"))
     t = column(names, d, "time")
     gauges = names[2:]
@@ -419,18 +515,10 @@ def cmd_waves(a, rep):
     w = (t >= t1) & (t <= t2)
     if w.sum() < 10:
         raise InputError(f"fewer than 10 samples in the window {t1:g} .. {t2:g} s")
-    tw = t[w]
-    A = np.stack([np.cos(omega * tw), np.sin(omega * tw), np.ones_like(tw)], axis=1)
-    amp, phase, resid = [], [], []
     for j in range(len(gauges)):
-        y = d[w, 2 + j]
-        if not np.all(np.isfinite(y)):
+        if not np.all(np.isfinite(d[w, 2 + j])):
             raise InputError(f"gauge {gauges[j]} has no surface (NaN) in the window")
-        coef, *_ = np.linalg.lstsq(A, y, rcond=None)
-        amp.append(math.hypot(coef[0], coef[1]))
-        phase.append(math.atan2(coef[1], coef[0]))  # eta = amp cos(omega t - phase): phase grows with x
-        resid.append(float(np.sqrt(np.mean((A @ coef - y) ** 2))))
-    amp, phase = np.array(amp), np.unwrap(np.array(phase))
+    amp, phase, resid = harmonic_fit(t[w], d[w, 2:], omega)
     rep.info(f"linear theory: T = {Tp:g} s, H = {H:g} m: k = {k:.4f} 1/m (L = {2 * math.pi / k:.4f} m), phase speed {c_th:.4f} m/s; "
              f"piston stroke {S:g} m gives wave height {height_th:.4g} m (H/S = {height_th / S:.4f})")
     rep.info(f"fit eta = A cos(omega t - phi) + C over t = {t1:g} .. {t2:g} s ({(t2 - t1) / Tp:.2f} periods) at each gauge:")
@@ -444,6 +532,18 @@ def cmd_waves(a, rep):
     hmean = 2 * amp.mean()
     rep.check("height", abs(hmean / height_th - 1) <= a.height_tol,
               f"wave height, mean over the gauges: {hmean:.4g} m, piston transfer function {height_th:.4g} m, ratio {hmean / height_th:.3f} (within {a.height_tol * 100:g} %)")
+    if a.flume_length:
+        # The same fit on linear theory's record of the same gauges: whether the window holds
+        # steady incident waves only (ratios 1), or also the ramp's transient or the end wall's
+        # reflection (with and without it).
+        tl = np.arange(0, t2 + Tp, 0.005)
+        wl = (tl >= t1) & (tl <= t2)
+        rep.info(f"linear theory's record at the gauges (the piston's ramp {a.ramp:g} s; the end wall at x = {a.flume_length:g} m), fitted the same way:")
+        for refl in (False, True):
+            am, ph, _ = harmonic_fit(tl[wl], linear_waves(xs, tl, H, g, Tp, 0.5 * S, a.ramp, a.flume_length, refl)[wl], omega)
+            cs = omega / np.polyfit(xs, ph, 1)[0] if len(xs) >= 2 else float("nan")
+            rep.info(f"  {'with' if refl else 'without'} the reflection: heights {', '.join(f'{2 * v / height_th * 100:.1f}' for v in am)} % of theory, "
+                     f"mean {2 * am.mean() / height_th:.3f}; phase speed {cs / c_th:.3f} of theory")
     if a.plot:
         plt = pyplot()
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8.0, 6.0), gridspec_kw={"height_ratios": [1.4, 1]})
@@ -597,6 +697,18 @@ def main(argv):
     sp.add_argument("--period-tol", type=float, default=0.15, help="relative tolerance of the period against 4H/c0 (default 0.15)")
     sp.add_argument("--periods", type=float, default=6.0, help="window of the period fit, in periods 4H/c0 from t = 0 (default 6)")
 
+    sp = sub.add_parser("pressure-noise", help="tank at rest: pressure noise of a run (with density diffusion) against a reference run")
+    common(sp, dir_arg=False)
+    sp.add_argument("ref", help="the reference run's output folder (without density diffusion)")
+    sp.add_argument("dir", help="the compared run's output folder (with density diffusion)")
+    sp.add_argument("--depth", type=float, required=True, help="water depth H [m] (the floor at z = 0)")
+    sp.add_argument("--dp", type=float, required=True, help="particle spacing [m] (the layers)")
+    sp.add_argument("--time", type=float, help="time of the snapshots compared [s] (default: the reference's last; the other run must have one then)")
+    sp.add_argument("--time-tol", type=float, default=1e-3, help="largest distance of a snapshot from that time [s] (default 0.001)")
+    sp.add_argument("--min-ratio", type=float, default=3.0, help="the noise must be at least this many times lower in DIR than in REF (default 3)")
+    sp.add_argument("--ref-label", default="reference", help="name of the reference run in the plot")
+    sp.add_argument("--label", default="compared", help="name of the other run in the plot")
+
     sp = sub.add_parser("central", help="central gravity: centre of mass, boundedness, energy")
     common(sp)
     sp.add_argument("--dp", type=float, required=True, help="particle spacing [m]")
@@ -619,6 +731,8 @@ def main(argv):
     sp.add_argument("--window", required=True, help="t1,t2: the fit window [s] (steady waves, before reflections return)")
     sp.add_argument("--speed-tol", type=float, default=0.05, help="relative tolerance of the phase speed (default 0.05)")
     sp.add_argument("--height-tol", type=float, default=0.15, help="relative tolerance of the wave height (default 0.15)")
+    sp.add_argument("--flume-length", type=float, help="x of the end wall [m]: also fit linear theory's record (ramp and reflection) over the window")
+    sp.add_argument("--ramp", type=float, default=1.0, help="the paddle's -NAME_ramp [s] (default 1), for --flume-length")
 
     sp = sub.add_parser("mixing", help="stirred tank: conservation and angular momentum")
     common(sp)
@@ -642,7 +756,7 @@ def main(argv):
     label = a.cmd if not getattr(a, "dir", None) else f"{a.cmd} {a.dir}"
     print(f"validate.py {label}:")
     try:
-        {"energy": cmd_energy, "still-water": cmd_still_water, "central": cmd_central, "alpha": cmd_alpha,
+        {"energy": cmd_energy, "still-water": cmd_still_water, "pressure-noise": cmd_pressure_noise, "central": cmd_central, "alpha": cmd_alpha,
          "waves": cmd_waves, "mixing": cmd_mixing, "profile": cmd_profile}[a.cmd](a, rep)
     except (InputError, OSError, KeyError, ValueError) as e:
         print(f"validate.py: error: {e}")
