@@ -18,7 +18,7 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   ph->alpha     = 0.1;
   ph->beta      = 0.0;
   ph->eps_xsph  = 0.25;
-  ph->delta_sph = DELTA_SPH_NONE;
+  ph->delta_sph = DELTA_SPH_FOURTAKAS;
   ph->delta     = 0.1;
   ph->nu        = 0.0;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Physics options", NULL);
@@ -30,7 +30,7 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (Monaghan)", NULL, ph->alpha, &ph->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (Monaghan)", NULL, ph->beta, &ph->beta, NULL));
   PetscCall(PetscOptionsReal("-sph_xsph", "XSPH coefficient epsilon (0 disables)", NULL, ph->eps_xsph, &ph->eps_xsph, NULL));
-  PetscCall(PetscOptionsEnum("-sph_delta_sph", "Density diffusion between fluid particles: none, molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019: only the non-hydrostatic part of the density differences) (default none)", NULL, DeltaSPHTypes, (PetscEnum)ph->delta_sph, (PetscEnum *)&ph->delta_sph, NULL));
+  PetscCall(PetscOptionsEnum("-sph_delta_sph", "Density diffusion between fluid particles: none, molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019: only the non-hydrostatic part of the density differences) (default fourtakas)", NULL, DeltaSPHTypes, (PetscEnum)ph->delta_sph, (PetscEnum *)&ph->delta_sph, NULL));
   PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion coefficient delta, dimensionless (default 0.1; with -sph_delta_sph molteni or fourtakas)", NULL, ph->delta, &ph->delta, NULL));
   PetscCall(PetscOptionsReal("-sph_nu", "Kinematic viscosity nu [m^2/s] of the laminar viscous term (Lo & Shao 2002), besides -sph_alpha (default 0: off; water 1e-6)", NULL, ph->nu, &ph->nu, NULL));
   PetscOptionsEnd();
