@@ -56,10 +56,12 @@ set_tests_properties(dambreak_verlet_run PROPERTIES FIXTURES_SETUP dambreak_verl
 add_test(NAME dambreak_verlet_front COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py dambreak_verlet/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot dambreak_verlet/front.png)
 set_tests_properties(dambreak_verlet_front PROPERTIES FIXTURES_REQUIRED dambreak_verlet)
 
-# Time integration through PETSc TS: a free-falling cube's centre of mass.
+# Time integration through PETSc TS: a free-falling cube's centre of mass. Without density
+# diffusion: its three-level Verlet update with no first-order steps (the order test below) is
+# unstable for a diffusion term (docs/model.md, "Time integration").
 add_executable(test_freefall test_freefall.cpp)
 target_link_libraries(test_freefall PRIVATE sphcore)
-set(FREEFALL -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
+set(FREEFALL -sph_delta_sph none -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
     -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir freefall_output -test_dt 1e-4)
 sph_mpi_test(freefall_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type euler -test_order 1)
 sph_mpi_test(freefall_rk2a 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type 2a -test_exact)
