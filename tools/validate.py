@@ -129,6 +129,16 @@ def pyplot():
     return plt
 
 
+def finish(fig, ax, xlabel, ylabel, title, path):
+    """Labels, grid and legend of a one-axes plot, then saves it."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, path)
+
+
 def save(fig, path):
     d = os.path.dirname(os.path.abspath(path))
     os.makedirs(d, exist_ok=True)
@@ -331,12 +341,7 @@ def cmd_pressure_noise(a, rep):
         ax.plot(r0, z0, ".", ms=3, alpha=0.6, label=f"{a.ref_label}: std {parts[0][0]:.3g} Pa")
         ax.plot(r1, z1, ".", ms=3, alpha=0.6, label=f"{a.label}: std {parts[1][0]:.3g} Pa")
         ax.axvline(0, color="k", lw=1)
-        ax.set_xlabel(r"$p - \rho_0 g (H - z)$ [Pa]")
-        ax.set_ylabel("z [m]")
-        ax.set_title(a.title or f"Still water, t = {ts:g} s: pressure noise {ratio:.2f} times lower")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        save(fig, a.plot)
+        finish(fig, ax, r"$p - \rho_0 g (H - z)$ [Pa]", "z [m]", a.title or f"Still water, t = {ts:g} s: pressure noise {ratio:.2f} times lower", a.plot)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -658,12 +663,7 @@ def cmd_profile(a, rep):
         ax1.plot(exact(zz) / scale, zz / a.d, "k-", label="analytic")
         ax1.plot(u / scale, z / a.d, ".", ms=2, alpha=0.3, label="sph: particles")
         ax1.plot(us / scale, zs / a.d, "o", mfc="none", label="sph: layer means")
-        ax1.set_xlabel(f"u / ({what.split(' =')[0]})")
-        ax1.set_ylabel("z / d")
-        ax1.set_title(a.title or f"{a.flow.capitalize()} flow at t = {t:g} s")
-        ax1.grid(alpha=0.3)
-        ax1.legend(fontsize=8)
-        save(fig, a.plot)
+        finish(fig, ax1, f"u / ({what.split(' =')[0]})", "z / d", a.title or f"{a.flow.capitalize()} flow at t = {t:g} s", a.plot)
 
 
 # ---------------------------------------------------------------------------------------------
