@@ -40,6 +40,13 @@ sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -te
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
 # OpenMP: 2 threads on 1 rank equal 1 thread bitwise (each particle sums its own pairs).
 sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
+# The default thread count: one per rank on several ranks unless OMP_NUM_THREADS or -sph_threads
+# asks for more (ranks sharing cores would otherwise oversubscribe them).
+add_test(NAME threads_default_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "time loop on 2 ranks x 1 threads"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 5 -sph_output_dir threads_default ${SPH_OPTS})
+add_test(NAME threads_option_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "time loop on 2 ranks x 2 threads"
+  -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 5 -sph_threads 2 -sph_output_dir threads_option ${SPH_OPTS})
+set_tests_properties(threads_default_np2 threads_option_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:")
 # The same under the Verlet scheme, whose history of the previous step moves with the particles.
 foreach(np 2 3)
   sph_mpi_test(parallel_verlet_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -ts_type sphverlet -test_dir parallel_verlet_np${np})
