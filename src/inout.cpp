@@ -270,15 +270,21 @@ static bool InOutlet(const InOut *io, const PetscReal x[3], PetscReal inset)
   return false;
 }
 
+// What the next event rebuild does with a particle of this kind and group at x.
+typedef enum { EVENT_NONE, EVENT_INJECT, EVENT_TO_OUTLET, EVENT_REMOVE } Event;
+static Event EventOf(const InOut *io, PetscInt kind, PetscInt group, const PetscReal x[3])
+{
+  if (kind == KIND_INLET) return Crossed(&io->inlet[group - io->group0], x) ? EVENT_INJECT : EVENT_NONE; // it becomes fluid
+  if (kind == KIND_FLUID) return InOutlet(io, x, 0) ? EVENT_TO_OUTLET : EVENT_NONE;
+  if (kind == KIND_OUTLET) return InOutlet(io, x, 0) ? EVENT_NONE : EVENT_REMOVE;
+  return EVENT_NONE;
+}
+
 PetscReal InOutDue(const InOut *io, PetscInt n, const PetscReal u[], const PetscInt kind[], const PetscInt group[])
 {
   if (!io->ninlet && !io->noutlet) return 0;
-  for (PetscInt i = 0; i < n; i++) {
-    const PetscReal *x = &u[STATE_DOF * i];
-    if (kind[i] == KIND_INLET && Crossed(&io->inlet[group[i] - io->group0], x)) return 1;
-    if (kind[i] == KIND_FLUID && InOutlet(io, x, 0)) return 1;
-    if (kind[i] == KIND_OUTLET && !InOutlet(io, x, 0)) return 1;
-  }
+  for (PetscInt i = 0; i < n; i++)
+    if (EventOf(io, kind[i], group[i], &u[STATE_DOF * i]) != EVENT_NONE) return 1;
   return 0;
 }
 
@@ -332,10 +338,10 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
-    const PetscReal *x = &f.x[3 * i];
-    if (f.kind[i] == KIND_INLET) {
+    const PetscReal *x     = &f.x[3 * i];
+    const Event      event = EventOf(io, f.kind[i], f.group[i], x);
+    if (event == EVENT_INJECT) {
       const Inlet *in = &io->inlet[f.group[i] - io->group0];
-      if (!Crossed(in, x)) continue;
       // It becomes fluid; its successor enters the buffer one buffer depth upstream, on the
       // same law (initial position shifted as well), with its velocity and density.
       Spawn s = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, f.rho[i], f.m[i], f.group[i], f.gid[i]};
@@ -347,11 +353,10 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
       }
       spawn.push_back(s);
       f.kind[i] = KIND_FLUID;
-    } else if (f.kind[i] == KIND_FLUID && InOutlet(io, x, 0)) {
+    } else if (event == EVENT_TO_OUTLET) {
       f.kind[i] = KIND_OUTLET; // it keeps its velocity and density
       converted++;
-    }
-    else if (f.kind[i] == KIND_OUTLET && !InOutlet(io, x, 0)) gone.push_back(i);
+    } else if (event == EVENT_REMOVE) gone.push_back(i);
   }
   PetscCall(ParticlesRestoreFields(sw, &f));
   // Removal moves the last particle into the freed slot: walk backwards.
