@@ -1,7 +1,5 @@
 # Inflow and outflow (docs/model.md, "Inflow and outflow"): the uniform stream of
 # cases/channel_inout.opts, started from rest, L = 0.24 m at U = 0.5 m/s (L/U = 0.48 s).
-# One OpenMP thread per rank: 3 ranks on 2 cores, each with a thread per core, ran 6 times slower.
-set(INOUT_ENV "${SPH_TEST_ENV};OMP_NUM_THREADS=1")
 set(INOUT_CASE -options_file ${PROJECT_SOURCE_DIR}/cases/channel_inout.opts -sph_output_interval 0)
 set(INOUT_CHECK ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inout.py --length 0.24 --velocity 0.5 --tol 0.02 --ids)
 # 3 flow-through times on 1 and on 3 ranks (the first is the start-up, left out): the mean
@@ -11,9 +9,9 @@ set(INOUT_CHECK ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inout.py --lengt
 add_test(NAME inout_channel_np1 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py
   --regex "ETA [0-9.]+ s  injected [0-9]+  removed by outlets [0-9]+" --regex "inflow and outflow: [0-9]+ particles injected, [0-9]+ removed; fluid particles 864 -> [0-9]+"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> ${INOUT_CASE} -ts_max_time 1.44 -sph_output_dir inout_np1 -sph_monitor 1 ${SPH_OPTS})
-set_tests_properties(inout_channel_np1 PROPERTIES ENVIRONMENT "${INOUT_ENV}")
+set_tests_properties(inout_channel_np1 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 sph_mpi_test(inout_channel_np3 3 $<TARGET_FILE:sph> ${INOUT_CASE} -ts_max_time 1.44 -sph_output_dir inout_np3)
-set_tests_properties(inout_channel_np3 PROPERTIES ENVIRONMENT "${INOUT_ENV}")
+set_tests_properties(inout_channel_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 set_tests_properties(inout_channel_np1 PROPERTIES FIXTURES_SETUP inout_np1)
 set_tests_properties(inout_channel_np3 PROPERTIES FIXTURES_SETUP inout_np3)
 add_test(NAME inout_balance_np1 COMMAND ${INOUT_CHECK} inout_np1 --t-end 1.44)
@@ -25,17 +23,17 @@ set_tests_properties(inout_balance_np3 PROPERTIES FIXTURES_REQUIRED inout_np3)
 # inout.csv as the run done in one go (300 steps: injections in both halves).
 add_test(NAME inout_restart_np3_to_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py equal --np 3 --np-restart 2 --steps 300 --dir inout_restart
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${INOUT_CASE} -sph_output_interval 0.02 ${SPH_OPTS})
-set_tests_properties(inout_restart_np3_to_np2 PROPERTIES ENVIRONMENT "${INOUT_ENV}" PROCESSORS 3)
+set_tests_properties(inout_restart_np3_to_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)
 # The same under the Verlet scheme: a new buffer particle starts its history from its own state.
 add_test(NAME inout_restart_verlet_np3_to_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py equal --np 3 --np-restart 2 --steps 300 --dir inout_restart_verlet
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${INOUT_CASE} -sph_output_interval 0.02 -ts_type sphverlet ${SPH_OPTS})
-set_tests_properties(inout_restart_verlet_np3_to_np2 PROPERTIES ENVIRONMENT "${INOUT_ENV}" PROCESSORS 3)
+set_tests_properties(inout_restart_verlet_np3_to_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)
 
 # Bad set-ups stop with an error that names the inlet or outlet, the option and the value.
 function(sph_inout_error name regex)
   add_test(NAME inout_error_${name} COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --fail --regex ${regex}
     -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> ${INOUT_CASE} ${ARGN} ${SPH_OPTS})
-  set_tests_properties(inout_error_${name} PROPERTIES ENVIRONMENT "${INOUT_ENV}")
+  set_tests_properties(inout_error_${name} PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 endfunction()
 sph_inout_error(backwards "inlet in: -in_velocity points along -x, but only 0[.]? m of the domain lie downstream of its inflow plane x = -0.03.*backwards" -in_velocity -0.5,0,0)
 sph_inout_error(oblique "inlet in: -in_velocity .0.5, 0.1, 0[.]?. must be along x, y or z" -in_velocity 0.5,0.1,0)
