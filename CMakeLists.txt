@@ -18,7 +18,7 @@ find_package(OpenMP COMPONENTS CXX)
 add_library(sphcore STATIC
   src/kernel.cpp src/log.cpp src/particles.cpp src/physics.cpp src/domain.cpp src/halo.cpp
   src/neighbours.cpp src/geometry.cpp src/integrate.cpp src/checkpoint.cpp src/monitor.cpp src/output.cpp src/probes.cpp
-  src/sim.cpp src/verlet.cpp src/motion.cpp src/bodyforce.cpp src/inout.cpp)
+  src/sim.cpp src/verlet.cpp src/motion.cpp src/bodyforce.cpp src/inout.cpp src/boundary.cpp)
 target_include_directories(sphcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sphcore PUBLIC PkgConfig::PETSC MPI::MPI_CXX)
 if(HDF5MPI_FOUND)

@@ -545,6 +545,81 @@ static PetscReal HydrostaticPressure(const Geometry *geo, const Physics *ph, Pet
   return p;
 }
 
+// The point of the object's fluid-side surface nearest to wall site x: a container's inner
+// surface (a solid's own surface) from outside (inside); a bed's from its tangent plane.
+static void NearestSurfacePoint(const GeometryObject *o, PetscReal dp, const PetscReal x[3], PetscReal q[3])
+{
+  PetscReal r[3], along = 0, rad2 = 0;
+  for (PetscInt d = 0; d < 3; d++) q[d] = x[d];
+  switch (o->shape) {
+  case SHAPE_BOX:
+    if (o->hollow) { // clamped into the box: corners and edges give diagonal offsets
+      for (PetscInt d = 0; d < 3; d++) q[d] = PetscMin(PetscMax(x[d], o->box[d]), o->box[d + 3]);
+    } else { // the nearest face
+      PetscInt  dmin = 0, side = 0;
+      PetscReal best = PETSC_MAX_REAL;
+      for (PetscInt d = 0; d < 3; d++)
+        for (PetscInt e = 0; e < 2; e++) {
+          const PetscReal dist = e ? o->box[d + 3] - x[d] : x[d] - o->box[d];
+          if (dist < best) best = dist, dmin = d, side = e;
+        }
+      q[dmin] = o->box[dmin + 3 * side];
+    }
+    break;
+  case SHAPE_CYLINDER: {
+    for (PetscInt d = 0; d < 3; d++) {
+      r[d] = x[d] - o->center[d];
+      along += r[d] * o->axis[d];
+    }
+    PetscReal rr[3];
+    for (PetscInt d = 0; d < 3; d++) {
+      rr[d] = r[d] - along * o->axis[d];
+      rad2 += rr[d] * rr[d];
+    }
+    const PetscReal rad = std::sqrt(rad2);
+    PetscReal       a = along, scale = 1; // q = centre + a axis + scale rr
+    if (o->hollow) {
+      a = PetscMin(PetscMax(along, 0), o->length);
+      if (rad > o->radius) scale = o->radius / rad;
+    } else {
+      const PetscReal to_side = o->radius - rad, to_end = PetscMin(along, o->length - along);
+      if (to_side < to_end && rad > 0) scale = o->radius / rad;
+      else a = along < o->length - along ? 0 : o->length;
+    }
+    for (PetscInt d = 0; d < 3; d++) q[d] = o->center[d] + a * o->axis[d] + scale * rr[d];
+  } break;
+  case SHAPE_SPHERE: {
+    for (PetscInt d = 0; d < 3; d++) {
+      r[d] = x[d] - o->center[d];
+      rad2 += r[d] * r[d];
+    }
+    const PetscReal rad = std::sqrt(rad2);
+    if (rad > 0)
+      for (PetscInt d = 0; d < 3; d++) q[d] = o->center[d] + o->radius * r[d] / rad;
+  } break;
+  case SHAPE_BATHYMETRY: { // along the normal (-f_x, -f_y, 1) of the tangent plane at (x, y)
+    const PetscReal fx = (BedHeight(&o->bed, x[0] + dp, x[1]) - BedHeight(&o->bed, x[0] - dp, x[1])) / (2 * dp);
+    const PetscReal fy = (BedHeight(&o->bed, x[0], x[1] + dp) - BedHeight(&o->bed, x[0], x[1] - dp)) / (2 * dp);
+    const PetscReal n2 = 1 + fx * fx + fy * fy, dist = (BedHeight(&o->bed, x[0], x[1]) - x[2]) / n2; // (f - z)/|n| along n/|n|
+    q[0] += -fx * dist;
+    q[1] += -fy * dist;
+    q[2] += dist;
+  } break;
+  }
+}
+
+void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscReal x[3], PetscReal off[3])
+{
+  const GeometryObject *o = &geo->obj[group];
+  PetscReal             q[3];
+  if (o->kind == KIND_FLUID) {
+    for (PetscInt d = 0; d < 3; d++) off[d] = 0;
+    return;
+  }
+  NearestSurfacePoint(o, geo->dp, x, q);
+  for (PetscInt d = 0; d < 3; d++) off[d] = 2 * (q[d] - x[d]);
+}
+
 PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, const Domain *dom, DM sw)
 {
   MPI_Comm    comm;
@@ -578,6 +653,7 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     // A moving wall starts with its law's velocity; MotionEvaluate gives x = x0 at t = 0.
     MotionEvaluate(&o->motion, s.x, 0, x, &pf.v[3 * i], a);
     for (PetscInt d = 0; d < 3; d++) pf.x[3 * i + d] = pf.x0[3 * i + d] = s.x[d];
+    GeometryGhostOffset(geo, s.group, s.x, &pf.ghost[3 * i]);
     pf.p[i]     = HydrostaticPressure(geo, ph, s.group, s.x);
     pf.rho[i]   = PhysicsDensity(ph, pf.p[i]);
     pf.m[i]     = m;

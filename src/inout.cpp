@@ -244,7 +244,10 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
     const Inlet   *in = &io->inlet[mine[s].k];
     PetscReal      x[3], a[3];
     MotionEvaluate(&in->motion, mine[s].x, 0, x, &f.v[3 * i], a);
-    for (PetscInt d = 0; d < 3; d++) f.x[3 * i + d] = f.x0[3 * i + d] = mine[s].x[d];
+    for (PetscInt d = 0; d < 3; d++) {
+      f.x[3 * i + d] = f.x0[3 * i + d] = mine[s].x[d];
+      f.ghost[3 * i + d]              = 0; // not a wall
+    }
     // Hydrostatic below the buffer's top, as a fluid object is below its own.
     f.p[i]     = PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2]));
     f.rho[i]   = PhysicsDensity(ph, f.p[i]);
@@ -383,6 +386,7 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
       f.x[3 * i + d]  = p.x[d];
       f.x0[3 * i + d] = p.x0[d];
       f.v[3 * i + d]  = p.v[d];
+      f.ghost[3 * i + d] = 0;
     }
     f.rho[i]   = p.rho;
     f.p[i]     = 0; // the pressure is made from rho when the state is next synced

@@ -73,6 +73,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
   }
+  PetscCall(BoundaryApply(&sim->bnd, ph, &sim->geo, &sim->dom, cl, halo, nown, sim->own_group, sim->own_x0, t, w->rho, w->p, w->c, w->m, w->kind));
   // A fixed wall particle with no moving particle in reach has nothing to compute.
   for (PetscInt c = 0; c < cl->ncell; c++) {
     w->active[c] = PETSC_FALSE;
@@ -112,8 +113,9 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
           PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(fluid && (w->kind[t] == KIND_FLUID || w->kind[t] == KIND_OUTLET)), &sum);
         });
       }
-      // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h).
-      fi[6] = kindi == KIND_INLET || (!fluid && InOutZone(&sim->io, &cl->xs[3 * s])) ? 0 : sum.drho;
+      // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h)
+      // and under mdbc (boundary.h).
+      fi[6] = kindi == KIND_INLET || (!fluid && (sim->bnd.type == BOUNDARY_MDBC || InOutZone(&sim->io, &cl->xs[3 * s]))) ? 0 : sum.drho;
       if (fluid) {
         for (PetscInt d = 0; d < 3; d++) {
           fi[d]     = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d];

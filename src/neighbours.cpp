@@ -44,15 +44,7 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   // Counting sort by cell (stable), particles clamped to the local grid.
   for (PetscInt i = 0; i < np; i++) {
     const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
-    PetscInt         c[3];
-    for (PetscInt d = 0; d < 3; d++) {
-      // The sub-cell, clamped to the global grid (as DomainCellIndex; not along a periodic
-      // direction) and then to the local one.
-      PetscInt g = (PetscInt)std::floor((x[d] - dom->lo[d]) / cl->size[d]);
-      if (!dom->periodic[d]) g = PetscMin(PetscMax(g, 0), dom->n[d] * cl->split - 1);
-      c[d]       = PetscMin(PetscMax(g - cl->lo[d], 0), cl->n[d] - 1);
-    }
-    cl->cellof[i] = (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];
+    cl->cellof[i]      = CellListCellOf(cl, dom, x);
     cl->start[cl->cellof[i] + 1]++;
   }
   for (PetscInt c = 0; c < cl->ncell; c++) cl->start[c + 1] += cl->start[c];

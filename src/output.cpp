@@ -27,10 +27,11 @@ static const struct {
   {FIELD_GROUP, 1},
   {FIELD_GID,   1},
   {FIELD_X0,    3}, // checkpoints only from here on
+  {FIELD_GHOST, 3},
   {FIELD_PREV,  4},
 };
 static constexpr size_t nfields = sizeof(fields) / sizeof(fields[0]);
-static constexpr size_t nsnapshot = nfields - 2; // the fields of a snapshot
+static constexpr size_t nsnapshot = nfields - 3; // the fields of a snapshot
 static_assert(nfields == sizeof(((Output *)nullptr)->vecs) / sizeof(Vec), "one Vec per field");
 
 // Rank 0 only: creates dir and its parents and checks a file can be made in it.
@@ -250,11 +251,17 @@ PetscErrorCode OutputReadState(DM sw, PetscViewer viewer)
     PetscDataType      type;
     void              *data;
 
-    // Checkpoints from before the Verlet scheme have no history (and CheckpointLoad says so).
-    if (!std::strcmp(fields[k].name, FIELD_PREV)) {
+    // Checkpoints from before the Verlet scheme have no history (and CheckpointLoad says so);
+    // from before mDBC no ghost-node offsets (zero: BoundarySetUp stops an mdbc run on them).
+    if (!std::strcmp(fields[k].name, FIELD_PREV) || !std::strcmp(fields[k].name, FIELD_GHOST)) {
       PetscBool has;
-      PetscCall(PetscViewerHDF5HasDataset(viewer, FIELD_PREV, &has));
-      if (!has) continue;
+      PetscCall(PetscViewerHDF5HasDataset(viewer, fields[k].name, &has));
+      if (!has) {
+        PetscCall(DMSwarmGetField(sw, fields[k].name, &bs, &type, &data));
+        PetscCall(PetscArrayzero((PetscReal *)data, n * fields[k].bs));
+        PetscCall(DMSwarmRestoreField(sw, fields[k].name, &bs, &type, &data));
+        continue;
+      }
     }
     // VecLoad splits the particles evenly over the ranks; a migration then sends them home.
     PetscCall(VecCreate(comm, &v));

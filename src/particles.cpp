@@ -20,6 +20,7 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw)
   PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, FIELD_GROUP, 1, PETSC_INT));
   PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, FIELD_GID, 1, PETSC_INT64));
   PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, FIELD_X0, 3, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, FIELD_GHOST, 3, PETSC_REAL));
   PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, FIELD_PREV, 4, PETSC_REAL));
   PetscCall(DMSwarmFinalizeFieldRegister(*sw));
   PetscCall(DMSwarmSetLocalSizes(*sw, 0, 1024));
@@ -39,6 +40,7 @@ PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f)
   PetscCall(DMSwarmGetField(sw, FIELD_GROUP, NULL, NULL, (void **)&f->group));
   PetscCall(DMSwarmGetField(sw, FIELD_GID, NULL, NULL, (void **)&f->gid));
   PetscCall(DMSwarmGetField(sw, FIELD_X0, NULL, NULL, (void **)&f->x0));
+  PetscCall(DMSwarmGetField(sw, FIELD_GHOST, NULL, NULL, (void **)&f->ghost));
   PetscCall(DMSwarmGetField(sw, FIELD_PREV, NULL, NULL, (void **)&f->prev));
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -56,6 +58,7 @@ PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f)
   PetscCall(DMSwarmRestoreField(sw, FIELD_GROUP, NULL, NULL, (void **)&f->group));
   PetscCall(DMSwarmRestoreField(sw, FIELD_GID, NULL, NULL, (void **)&f->gid));
   PetscCall(DMSwarmRestoreField(sw, FIELD_X0, NULL, NULL, (void **)&f->x0));
+  PetscCall(DMSwarmRestoreField(sw, FIELD_GHOST, NULL, NULL, (void **)&f->ghost));
   PetscCall(DMSwarmRestoreField(sw, FIELD_PREV, NULL, NULL, (void **)&f->prev));
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -82,6 +85,7 @@ PetscErrorCode ParticlesPermute(DM sw, const PetscInt perm[], PetscReal work[], 
   PermuteArray(f.p, f.n, 1, perm, work);
   PermuteArray(f.m, f.n, 1, perm, work);
   PermuteArray(f.x0, f.n, 3, perm, work);
+  PermuteArray(f.ghost, f.n, 3, perm, work);
   PermuteArray(f.prev, f.n, 4, perm, work);
   PermuteArray(f.gid, f.n, 1, perm, iwork);
   static_assert(sizeof(PetscInt) <= sizeof(PetscInt64), "PetscInt must fit the integer work array");

@@ -114,6 +114,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   sim->h    = sim->hfac * sim->geo.dp;
   sim->skin = skin * sim->h;
   PetscCall(PhysicsSetFromOptions(&sim->ph, sim->h, sim->geo.Hmax));
+  PetscCall(BoundarySetFromOptions(sim->comm, &sim->bnd));
   PetscCall(InOutSetFromOptions(sim->comm, &sim->geo, sim->ph.kernel.support, &sim->io));
   PetscCall(DomainSetFromOptions(sim->comm, &sim->dom));
   const PetscBool *per = sim->dom.periodic;
@@ -131,7 +132,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   for (PetscInt d = 0; d < 3; d++) {
     if (!per[d]) continue;
     // The lattice must continue across the seam, and a particle must not see two images of another.
-    const PetscReal L = dom[d + 3] - dom[d], cells = L / sim->geo.dp, width = sim->ph.kernel.support + sim->skin;
+    const PetscReal L = dom[d + 3] - dom[d], cells = L / sim->geo.dp, width = BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin);
     PetscCheck(std::fabs(cells - std::round(cells)) < 1e-6 * cells, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_periodic %c: the period %g m is not a whole number of particle spacings dp = %g m (%g)", (char)('x' + d), (double)L, (double)sim->geo.dp, (double)cells);
     PetscCheck(L >= 2 * width, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_periodic %c: the period %g m must be at least twice the halo width (kernel support + skin) %g m", (char)('x' + d), (double)L, (double)width);
   }
@@ -159,7 +160,8 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
     PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
     PetscCall(InOutCreateParticles(&sim->io, &sim->geo, &sim->ph, &sim->dom, sim->sw));
   }
-  PetscCall(HaloCreate(&sim->halo, sim->ph.kernel.support + sim->skin));
+  PetscCall(BoundaryCheck(comm, &sim->bnd, sim->sw));
+  PetscCall(HaloCreate(&sim->halo, BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin)));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   const PetscInt  layers = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
@@ -317,6 +319,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(DomainImbalance(&sim->dom, n, sim->own_kind, &imb));
   sim->imbalance_max = PetscMax(sim->imbalance_max, imb);
   PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->sw, u));
+  PetscCall(BoundaryRebuild(&sim->bnd, sim->sw, sim->halo.n));
   PetscCall(VecRestoreArrayWrite(sim->U, &u));
   sim->nrebuild++;
 
@@ -462,6 +465,7 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(VecRestoreArrayRead(sim->U, &u));
   }
   PetscCall(SimHaloSummary(sim));
+  PetscCall(BoundarySummary(sim->comm, &sim->bnd));
   // CPU time next to wall time: on a shared machine it still measures the cost per core.
   PetscCall(MPIU_Allreduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
   PetscInt64 pairs = sim->npairs - pairs0, pairs_sum;
@@ -494,6 +498,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(PetscFree(sim->work.active));
   PetscCall(CellListDestroy(&sim->cl));
   PetscCall(HaloDestroy(&sim->halo));
+  PetscCall(BoundaryDestroy(&sim->bnd));
   PetscCall(DMDestroy(&sim->sw));
   PetscCall(DomainDestroy(&sim->dom));
   PetscCall(GeometryDestroy(&sim->geo));

@@ -6,7 +6,7 @@ set(SPH_OPTS -skip_petscrc)
 find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SPH_PYTHON NAMES python3)
 
-foreach(t kernel halo parallel)
+foreach(t kernel halo parallel boundary)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE sphcore)
 endforeach()
@@ -18,6 +18,8 @@ function(sph_mpi_test name np)
 endfunction()
 
 sph_mpi_test(kernel 1 $<TARGET_FILE:test_kernel>)
+# mDBC's corrected interpolation: linear fields exact at face, edge and corner walls; fallbacks.
+sph_mpi_test(boundary_mdbc_fit 1 $<TARGET_FILE:test_boundary>)
 
 # Halo and neighbours against brute force: slices on 1-4 ranks, and other layouts.
 foreach(np 1 2 3 4)
@@ -38,6 +40,11 @@ foreach(np 1 2 3 4)
 endforeach()
 sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
+# mDBC (-sph_boundary mdbc): the walled still-water tank in 3 slabs along y, whose borders lie
+# within 3 dp of the side walls: a ghost node's fluid is then beyond a one-support halo (with
+# that halo this test fails); with the mdbc halo of 3 supports the run equals the 1-rank run.
+sph_mpi_test(parallel_mdbc_yslabs_np3 3 $<TARGET_FILE:test_parallel> -options_file ${PROJECT_SOURCE_DIR}/cases/still_water.opts -sph_dp 0.01 -ts_max_steps 100 -test_speed 2 -sph_output_interval 0 -sph_probe_interval 0
+  -sph_boundary mdbc -test_dir parallel_mdbc_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 # OpenMP: 2 threads on 1 rank equal 1 thread bitwise (each particle sums its own pairs).
 sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
 # The default thread count: one per rank on several ranks unless OMP_NUM_THREADS or -sph_threads

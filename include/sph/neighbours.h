@@ -4,6 +4,7 @@
 // neighbours lie within `reach` = split sub-cells along each axis: smaller sub-cells mean fewer
 // candidates per particle. Within a sub-cell particles are ordered by global id, so every
 // particle sees its neighbours in the same order on any number of ranks.
+#include <cmath>
 #include "sph/domain.h"
 
 typedef struct {
@@ -26,13 +27,26 @@ PetscErrorCode CellListDestroy(CellList *cl);
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
                              PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride);
 
-// Calls f(t, dx, r2) for every sorted position t != s within sqrt(r2max) of sorted position s,
-// cell by cell in a fixed order, dx = x_s - x_t.
+// The local sub-cell of point x, as CellListBuild bins a particle there: clamped to the global
+// grid (as DomainCellIndex; not along a periodic direction), then to the local one.
+static inline PetscInt CellListCellOf(const CellList *cl, const Domain *dom, const PetscReal x[3])
+{
+  PetscInt c[3];
+  for (PetscInt d = 0; d < 3; d++) {
+    PetscInt g = (PetscInt)std::floor((x[d] - dom->lo[d]) / cl->size[d]);
+    if (!dom->periodic[d]) g = PetscMin(PetscMax(g, 0), dom->n[d] * cl->split - 1);
+    c[d] = PetscMin(PetscMax(g - cl->lo[d], 0), cl->n[d] - 1);
+  }
+  return (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];
+}
+
+// Calls f(t, dx, r2) for every sorted position t within sqrt(r2max) of point x, which lies in
+// local sub-cell `cell`, cell by cell in a fixed order, dx = x - x_t.
 template <class Fn>
-static inline void CellListForNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, Fn &&f)
+static inline void CellListForPoint(const CellList *cl, const PetscReal x[3], PetscInt cell, PetscReal r2max, Fn &&f)
 {
   const PetscInt  ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
-  const PetscReal xi = cl->xs[3 * s], yi = cl->xs[3 * s + 1], zi = cl->xs[3 * s + 2];
+  const PetscReal xi = x[0], yi = x[1], zi = x[2];
   const PetscInt  R  = cl->reach;
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
     for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
@@ -41,7 +55,17 @@ static inline void CellListForNeighbours(const CellList *cl, PetscInt s, PetscIn
       for (PetscInt t = t0; t < t1; t++) {
         const PetscReal dx[3] = {xi - cl->xs[3 * t], yi - cl->xs[3 * t + 1], zi - cl->xs[3 * t + 2]};
         const PetscReal r2    = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 < r2max && t != s) f(t, dx, r2);
+        if (r2 < r2max) f(t, dx, r2);
       }
     }
+}
+
+// Calls f(t, dx, r2) for every sorted position t != s within sqrt(r2max) of sorted position s,
+// cell by cell in a fixed order, dx = x_s - x_t.
+template <class Fn>
+static inline void CellListForNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, Fn &&f)
+{
+  CellListForPoint(cl, &cl->xs[3 * s], cell, r2max, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
+    if (t != s) f(t, dx, r2);
+  });
 }

@@ -12,7 +12,7 @@ typedef struct {
   PetscReal *times;                   // time of each snapshot
   PetscInt  *npoints;                 // global particle count of each snapshot
   // Write buffers, kept between snapshots and rebuilt only when the local count changes.
-  Vec          vecs[10]; // one per swarm field, without storage: the field's array is placed in
+  Vec          vecs[11]; // one per swarm field, without storage: the field's array is placed in
   PetscScalar *buf;     // an integer field converted to scalars
   PetscInt     nlocal;  // local particle count vecs and buf were made for (-1: none yet)
 } Output;

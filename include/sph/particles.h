@@ -17,12 +17,13 @@ enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET =
 #define FIELD_GROUP "group"    // PetscInt: the object the particle was made by
 #define FIELD_GID   "id"       // PetscInt64: global id, never changes
 #define FIELD_X0    "initial_position" // 3 reals: where the particle was at t = 0 (prescribed motion)
+#define FIELD_GHOST "ghost_offset"     // 3 reals: walls, from the particle to its mDBC ghost node at t = 0 (boundary.h)
 #define FIELD_PREV  "previous_state"   // 4 reals: v and rho one step back, for -ts_type sphverlet (verlet.h)
 
 // Raw access to every field of the local particles, checked out together.
 typedef struct {
   PetscInt    n;
-  PetscReal  *x, *v, *rho, *p, *m, *x0, *prev;
+  PetscReal  *x, *v, *rho, *p, *m, *x0, *ghost, *prev;
   PetscInt   *kind, *group, *rank;
   PetscInt64 *gid;
 } ParticleFields;

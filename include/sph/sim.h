@@ -2,6 +2,7 @@
 // One simulation: the objects of every module and the time loop that drives them.
 #include <petscts.h>
 #include "sph/geometry.h"
+#include "sph/boundary.h"
 #include "sph/checkpoint.h"
 #include "sph/halo.h"
 #include "sph/inout.h"
@@ -29,6 +30,7 @@ typedef struct {
   Geometry  geo;
   InOut     io;            // inlets and outlets (inout.h)
   Physics   ph;
+  Boundary  bnd;           // wall densities: dbc or mdbc (boundary.h)
   BodyForceParams bf;      // central gravity (bodyforce.h), besides ph.g
   Domain    dom;
   DM        sw;

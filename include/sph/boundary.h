@@ -1,0 +1,59 @@
+#pragma once
+// The density of the wall particles (KIND_WALL, KIND_MOVING), whose pressure holds the fluid
+// back. -sph_boundary dbc: dynamic boundary conditions (Crespo et al. 2007), the walls' density
+// follows the continuity equation like the fluid's. -sph_boundary mdbc: modified DBC (English
+// et al. 2022): each wall particle b within a kernel support of the wall's fluid-side surface
+// has a ghost node g, its mirror image across that surface (FIELD_GHOST, from the geometry,
+// rotated with the wall's motion); the fluid's density and its gradient at g come from the
+// first-order corrected interpolation over the fluid particles j within the support of g,
+//   [ sum V_j W_gj          sum V_j W_gj dx_gj^T        ] [  rho_g ]   [ sum m_j W_gj      ]
+//   [ sum V_j grad W_gj     sum V_j grad W_gj dx_gj^T   ] [ -G     ] = [ sum m_j grad W_gj ],
+// dx_gj = x_g - x_j, V_j = m_j / rho_j (exact for a linear density field), and
+//   rho_b = rho_g + G . (x_b - x_g).
+// If |det| of that matrix is below 1e-3 (it is dimensionless; about 1 with a full support) the
+// Shepard value sum m_j W_gj / sum V_j W_gj is taken, with no fluid particle rho0 (both as
+// DualSPHysics does; nor is rho_b clamped to rho0 there, nor here). The walls' density is then
+// not integrated; their velocity stays the prescribed one.
+#include "sph/geometry.h"
+#include "sph/halo.h"
+#include "sph/neighbours.h"
+#include "sph/physics.h"
+
+typedef enum { BOUNDARY_DBC = 0, BOUNDARY_MDBC = 1 } BoundaryType;
+extern const char *const BoundaryTypes[];
+
+// How a wall particle's density was found.
+typedef enum { BOUNDARY_FIT_NONE = 0, BOUNDARY_FIT_SHEPARD = 1, BOUNDARY_FIT_LINEAR = 2 } BoundaryFit;
+
+#define BOUNDARY_DET_MIN 1e-3 // below it the 4x4 fit is ill-conditioned: Shepard instead
+
+typedef struct {
+  BoundaryType type;
+  PetscInt     cap, ghost_cap;
+  PetscReal   *offset;    // owned particles' ghost-node offsets at t = 0, 3 each (swarm order)
+  PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
+  PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
+  PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
+} Boundary;
+
+// Reads -sph_boundary.
+PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd);
+PetscErrorCode BoundaryDestroy(Boundary *bnd);
+// The halo width the boundary needs: the kernel support plus the skin, or for mdbc 3 supports
+// plus the skin (a ghost node lies up to 2 supports from its wall particle, its fluid one more).
+PetscReal BoundaryHaloWidth(const Boundary *bnd, PetscReal support, PetscReal skin);
+// With mdbc, a case with wall particles of which none has a ghost node is an error (a
+// checkpoint from before mDBC has none).
+PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw);
+// After a rebuild (particles sorted, halo built): the owned offsets from the swarm, the arrays
+// for n owned particles and nghost ghosts.
+PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost);
+// The extrapolated density at wall point xb with ghost node xb + off, from the particles of
+// cell list cl (sorted order: rho, m, kind; fluid, inlet and outlet ones count).
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b);
+// mdbc (else nothing): the walls' rho, p, c in the cell-ordered arrays of the RHS, owned ones
+// extrapolated, ghost ones from their owners. own_group, own_x0: the owned particles' object and
+// position at t = 0 (moving walls: their offset turns with the motion at time t).
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[]);
+// Prints the share of each BoundaryFit over the run (mdbc).
+PetscErrorCode BoundarySummary(MPI_Comm comm, const Boundary *bnd);

@@ -1,0 +1,189 @@
+// Wall densities: DBC or mDBC (boundary.h).
+#include "sph/boundary.h"
+#include "sph/log.h"
+
+const char *const BoundaryTypes[] = {"dbc", "mdbc", "BoundaryType", "BOUNDARY_", NULL};
+
+PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(bnd, sizeof(*bnd)));
+  bnd->type = BOUNDARY_DBC;
+  PetscOptionsBegin(comm, NULL, "Boundary options", NULL);
+  PetscCall(PetscOptionsEnum("-sph_boundary", "Wall density: dbc (continuity equation, Crespo et al. 2007) or mdbc (extrapolated from the fluid at the wall particles' mirror images, English et al. 2022)", NULL, BoundaryTypes, (PetscEnum)bnd->type, (PetscEnum *)&bnd->type, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode BoundaryDestroy(Boundary *bnd)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree2(bnd->offset, bnd->rho));
+  PetscCall(PetscFree(bnd->rho_ghost));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscReal BoundaryHaloWidth(const Boundary *bnd, PetscReal support, PetscReal skin)
+{
+  return (bnd->type == BOUNDARY_MDBC ? 3 : 1) * support + skin;
+}
+
+static inline bool IsWall(PetscInt kind) { return kind == KIND_WALL || kind == KIND_MOVING; }
+
+PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw)
+{
+  ParticleFields f;
+  PetscInt64     n[2] = {0, 0}; // walls, walls with a ghost node
+
+  PetscFunctionBeginUser;
+  if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(ParticlesGetFields(sw, &f));
+  for (PetscInt i = 0; i < f.n; i++)
+    if (IsWall(f.kind[i])) {
+      n[0]++;
+      n[1] += f.ghost[3 * i] != 0 || f.ghost[3 * i + 1] != 0 || f.ghost[3 * i + 2] != 0;
+    }
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, n, 2, MPIU_INT64, MPI_SUM, comm));
+  PetscCheck(n[0] == 0 || n[1] > 0, comm, PETSC_ERR_ARG_WRONG, "-sph_boundary mdbc: none of the %" PetscInt64_FMT " wall particles has a ghost-node offset (dataset %s): a checkpoint from before mDBC? Restart it with -sph_boundary dbc", n[0], FIELD_GHOST);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost)
+{
+  ParticleFields f;
+
+  PetscFunctionBeginUser;
+  if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(ParticlesGetFields(sw, &f));
+  if (f.n > bnd->cap) { // grows rarely, as the owned arrays of the Sim
+    PetscCall(PetscFree2(bnd->offset, bnd->rho));
+    bnd->cap = (PetscInt)(1.2 * f.n) + 16;
+    PetscCall(PetscMalloc2(3 * bnd->cap, &bnd->offset, bnd->cap, &bnd->rho));
+  }
+  PetscCall(PetscArraycpy(bnd->offset, f.ghost, 3 * f.n));
+  PetscCall(ParticlesRestoreFields(sw, &f));
+  if (nghost > bnd->ghost_cap) {
+    PetscCall(PetscFree(bnd->rho_ghost));
+    bnd->ghost_cap = (PetscInt)(1.2 * nghost) + 16;
+    PetscCall(PetscMalloc1(bnd->ghost_cap, &bnd->rho_ghost));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Solves A y = b (4x4) by Gaussian elimination with partial pivoting; returns det A.
+static PetscReal Solve4(PetscReal A[4][4], PetscReal b[4], PetscReal y[4])
+{
+  PetscReal det = 1;
+  for (PetscInt k = 0; k < 4; k++) {
+    PetscInt p = k;
+    for (PetscInt r = k + 1; r < 4; r++)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (PetscInt c = 0; c < 4; c++) std::swap(A[k][c], A[p][c]);
+      std::swap(b[k], b[p]);
+      det = -det;
+    }
+    det *= A[k][k];
+    if (A[k][k] == 0) return 0;
+    for (PetscInt r = k + 1; r < 4; r++) {
+      const PetscReal l = A[r][k] / A[k][k];
+      for (PetscInt c = k; c < 4; c++) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  for (PetscInt k = 3; k >= 0; k--) {
+    PetscReal s = b[k];
+    for (PetscInt c = k + 1; c < 4; c++) s -= A[k][c] * y[c];
+    y[k] = s / A[k][k];
+  }
+  return det;
+}
+
+static inline bool IsFluidSide(PetscInt kind) { return kind == KIND_FLUID || kind == KIND_INLET || kind == KIND_OUTLET; }
+
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b)
+{
+  const Kernel   *k     = &ph->kernel;
+  const PetscReal xg[3] = {xb[0] + off[0], xb[1] + off[1], xb[2] + off[2]};
+  PetscReal       A[4][4] = {{0}}, b[4] = {0, 0, 0, 0}, y[4];
+  PetscInt        nfluid = 0;
+  CellListForPoint(cl, xg, CellListCellOf(cl, dom, xg), k->support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
+    if (!IsFluidSide(kind[t])) return;
+    const PetscReal r = std::sqrt(r2), W = KernelW(k, r), F = KernelF(k, r), V = m[t] / rho[t];
+    const PetscReal row[4] = {W, F * dx[0], F * dx[1], F * dx[2]}; // W and grad_g W
+    for (PetscInt i = 0; i < 4; i++) {
+      A[i][0] += V * row[i];
+      for (PetscInt j = 0; j < 3; j++) A[i][j + 1] += V * row[i] * dx[j];
+      b[i] += m[t] * row[i];
+    }
+    nfluid++;
+  });
+  if (!nfluid) {
+    *rho_b = ph->rho0;
+    return BOUNDARY_FIT_NONE;
+  }
+  const PetscReal shepard = b[0] / A[0][0];
+  if (std::fabs(Solve4(A, b, y)) < BOUNDARY_DET_MIN) {
+    *rho_b = shepard;
+    return BOUNDARY_FIT_SHEPARD;
+  }
+  // y = (rho_g, -G): rho_b = rho_g + G . (x_b - x_g) = rho_g + (-G) . off
+  *rho_b = y[0] + y[1] * off[0] + y[2] * off[1] + y[3] * off[2];
+  return BOUNDARY_FIT_LINEAR;
+}
+
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[])
+{
+  const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
+  PetscInt64      nfit[3] = {0, 0, 0};
+
+  PetscFunctionBeginUser;
+  if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscLogEventBegin(SPH_Boundary, 0, 0, 0, 0));
+  // Owned particles' values, read by the pair loop through the sorted arrays. Each wall's fit
+  // reads only fluid densities: no order dependence.
+#pragma omp parallel for schedule(dynamic, 16) reduction(+ : nfit[:3])
+  for (PetscInt s = 0; s < cl->np; s++) {
+    const PetscInt i = cl->order[s];
+    if (i >= nown) continue;
+    bnd->rho[i] = rho[s];
+    if (!IsWall(kind[s])) continue;
+    const PetscReal *off0 = &bnd->offset[3 * i];
+    PetscReal        off[3] = {off0[0], off0[1], off0[2]};
+    if (off[0] * off[0] + off[1] * off[1] + off[2] * off[2] > reach2 || (!off[0] && !off[1] && !off[2])) continue; // no fluid reaches it
+    const Motion *mo = &geo->obj[own_group[i]].motion;
+    if (mo->type == MOTION_ROTATION || mo->type == MOTION_ROTATION_SINE) { // a rigid motion turns the offset as it turns the wall
+      const PetscReal *x0 = &own_x0[3 * i], g0[3] = {x0[0] + off0[0], x0[1] + off0[1], x0[2] + off0[2]};
+      PetscReal        xb[3], xg[3], v[3], a[3];
+      MotionEvaluate(mo, x0, t, xb, v, a);
+      MotionEvaluate(mo, g0, t, xg, v, a);
+      for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
+    }
+    nfit[BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &bnd->rho[i])]++;
+  }
+  for (PetscInt f = 0; f < 3; f++) bnd->nfit[f] += nfit[f];
+  // Ghost walls get their owner's value: a ghost node may need fluid beyond this rank's halo.
+  PetscCall(PetscSFBcastBegin(halo->sf, MPIU_REAL, bnd->rho, bnd->rho_ghost, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, MPIU_REAL, bnd->rho, bnd->rho_ghost, MPI_REPLACE));
+  for (PetscInt s = 0; s < cl->np; s++) {
+    if (!IsWall(kind[s])) continue;
+    const PetscInt i = cl->order[s];
+    rho[s]           = i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown];
+    PhysicsEOS(ph, rho[s], &p[s], &c[s]);
+  }
+  PetscCall(PetscLogEventEnd(SPH_Boundary, 0, 0, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode BoundarySummary(MPI_Comm comm, const Boundary *bnd)
+{
+  PetscInt64 n[3];
+
+  PetscFunctionBeginUser;
+  if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCallMPI(MPI_Allreduce(bnd->nfit, n, 3, MPIU_INT64, MPI_SUM, comm));
+  const PetscReal all = PetscMax((PetscReal)(n[0] + n[1] + n[2]), 1);
+  PetscCall(PetscPrintf(comm, "mdbc: wall densities by the first-order fit %.1f %%, Shepard (ill-conditioned) %.1f %%, rho0 (no fluid in reach) %.1f %% of %" PetscInt64_FMT " evaluations\n", 100 * n[2] / all, 100 * n[1] / all, 100 * n[0] / all, n[0] + n[1] + n[2]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
