@@ -3,14 +3,17 @@
 #include "sph/log.h"
 
 const char *const BoundaryTypes[] = {"dbc", "mdbc", "BoundaryType", "BOUNDARY_", NULL};
+const char *const MdbcFallbacks[] = {"dbc", "shepard", "MdbcFallback", "MDBC_FALLBACK_", NULL};
 
 PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(bnd, sizeof(*bnd)));
-  bnd->type = BOUNDARY_DBC;
+  bnd->type     = BOUNDARY_DBC;
+  bnd->fallback = MDBC_FALLBACK_DBC;
   PetscOptionsBegin(comm, NULL, "Boundary options", NULL);
   PetscCall(PetscOptionsEnum("-sph_boundary", "Wall density: dbc (continuity equation, Crespo et al. 2007) or mdbc (extrapolated from the fluid at the wall particles' mirror images, English et al. 2022)", NULL, BoundaryTypes, (PetscEnum)bnd->type, (PetscEnum *)&bnd->type, NULL));
+  PetscCall(PetscOptionsEnum("-sph_mdbc_fallback", "mdbc, where the fit at the ghost node is ill-conditioned (outside the fluid): dbc (the continuity equation) or shepard (the Shepard value, rho0 without fluid; DualSPHysics')", NULL, MdbcFallbacks, (PetscEnum)bnd->fallback, (PetscEnum *)&bnd->fallback, NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -18,7 +21,7 @@ PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
 PetscErrorCode BoundaryDestroy(Boundary *bnd)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree2(bnd->offset, bnd->rho));
+  PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -57,9 +60,9 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost)
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(ParticlesGetFields(sw, &f));
   if (f.n > bnd->cap) { // grows rarely, as the owned arrays of the Sim
-    PetscCall(PetscFree2(bnd->offset, bnd->rho));
+    PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
     bnd->cap = (PetscInt)(1.2 * f.n) + 16;
-    PetscCall(PetscMalloc2(3 * bnd->cap, &bnd->offset, bnd->cap, &bnd->rho));
+    PetscCall(PetscMalloc3(3 * bnd->cap, &bnd->offset, bnd->cap, &bnd->rho, bnd->cap, &bnd->fitted));
   }
   PetscCall(PetscArraycpy(bnd->offset, f.ghost, 3 * f.n));
   PetscCall(ParticlesRestoreFields(sw, &f));
@@ -147,7 +150,8 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= nown) continue;
-    bnd->rho[i] = rho[s];
+    bnd->rho[i]    = rho[s];
+    bnd->fitted[i] = PETSC_FALSE;
     if (!IsWall(kind[s])) continue;
     const PetscReal *off0 = &bnd->offset[3 * i];
     PetscReal        off[3] = {off0[0], off0[1], off0[2]};
@@ -160,7 +164,13 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
       MotionEvaluate(mo, g0, t, xg, v, a);
       for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
     }
-    nfit[BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &bnd->rho[i])]++;
+    PetscReal         rb;
+    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &rb);
+    nfit[fit]++;
+    if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
+      bnd->rho[i]    = rb;
+      bnd->fitted[i] = PETSC_TRUE;
+    } // else its own density, by the continuity equation
   }
   for (PetscInt f = 0; f < 3; f++) bnd->nfit[f] += nfit[f];
   // Ghost walls get their owner's value: a ghost node may need fluid beyond this rank's halo.
@@ -184,6 +194,6 @@ PetscErrorCode BoundarySummary(MPI_Comm comm, const Boundary *bnd)
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCallMPI(MPI_Allreduce(bnd->nfit, n, 3, MPIU_INT64, MPI_SUM, comm));
   const PetscReal all = PetscMax((PetscReal)(n[0] + n[1] + n[2]), 1);
-  PetscCall(PetscPrintf(comm, "mdbc: wall densities by the first-order fit %.1f %%, Shepard (ill-conditioned) %.1f %%, rho0 (no fluid in reach) %.1f %% of %" PetscInt64_FMT " evaluations\n", 100 * n[2] / all, 100 * n[1] / all, 100 * n[0] / all, n[0] + n[1] + n[2]));
+  PetscCall(PetscPrintf(comm, "mdbc: wall densities by the first-order fit %.1f %%, ill-conditioned (%s) %.1f %%, no fluid in reach (%s) %.1f %% of %" PetscInt64_FMT " evaluations\n", 100 * n[2] / all, bnd->fallback == MDBC_FALLBACK_DBC ? "continuity" : "Shepard", 100 * n[1] / all, bnd->fallback == MDBC_FALLBACK_DBC ? "continuity" : "rho0", 100 * n[0] / all, n[0] + n[1] + n[2]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

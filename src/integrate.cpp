@@ -114,8 +114,8 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
         });
       }
       // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h)
-      // and under mdbc (boundary.h).
-      fi[6] = kindi == KIND_INLET || (!fluid && (sim->bnd.type == BOUNDARY_MDBC || InOutZone(&sim->io, &cl->xs[3 * s]))) ? 0 : sum.drho;
+      // and walls whose density mdbc sets (boundary.h).
+      fi[6] = kindi == KIND_INLET || (!fluid && (BoundaryFitted(&sim->bnd, i) || InOutZone(&sim->io, &cl->xs[3 * s]))) ? 0 : sum.drho;
       if (fluid) {
         for (PetscInt d = 0; d < 3; d++) {
           fi[d]     = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d];

@@ -41,6 +41,12 @@ sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} sti
 # must be at least 3 times lower than without (issue 8).
 sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
 sph_validation_check(validation_still_noise "validation_still;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
+# The walled tank with mDBC walls (-sph_boundary mdbc, boundary.h) and density diffusion
+# (fourtakas): the start-up period and the settled pressure are asserted; the rest criterion is
+# a known miss (as with DBC walls). Without density diffusion the mdbc tank goes unstable near
+# the floor at t = 0.9 s (docs/validation.md).
+sph_validation_run(validation_still_mdbc_run 2 validation_still_mdbc -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_boundary mdbc -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_mdbc)
+sph_validation_check(validation_still_mdbc_check validation_still_mdbc ${SPH_VALIDATE} still-water validation_still_mdbc --depth 0.1 --settle 0.8 --report-only speed --plot validation_still_mdbc/still_water.png)
 # The column without side walls (periodic along x and y): the start-up period against 4H/c0
 # (within 15 %; the walled tank above misses it), and, with density diffusion, which damps the
 # start-up oscillation, the rest criterion too. Without it the oscillation persists: speed is a miss.

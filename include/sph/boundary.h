@@ -11,9 +11,14 @@
 // dx_gj = x_g - x_j, V_j = m_j / rho_j (exact for a linear density field), and
 //   rho_b = rho_g + G . (x_b - x_g).
 // If |det| of that matrix is below 1e-3 (it is dimensionless; about 1 with a full support) the
-// Shepard value sum m_j W_gj / sum V_j W_gj is taken, with no fluid particle rho0 (both as
-// DualSPHysics does; nor is rho_b clamped to rho0 there, nor here). The walls' density is then
-// not integrated; their velocity stays the prescribed one.
+// ghost node lies outside the fluid (above a free surface, at its corners): -sph_mdbc_fallback
+// dbc (the default) lets such a wall's density follow the continuity equation as under DBC,
+// from the value it had; -sph_mdbc_fallback shepard takes the Shepard value
+// sum m_j W_gj / sum V_j W_gj, and rho0 with no fluid particle in reach, as DualSPHysics does
+// (which, like this code, does not clamp rho_b to rho0). The Shepard value above a free surface
+// is the fluid's density there, a pressure where there should be none: in the still-water tank
+// it drives the start-up flow to 30 times DBC's (docs/validation.md). A wall's density set by
+// the fit is not integrated; the walls' velocity stays the prescribed one.
 #include "sph/geometry.h"
 #include "sph/halo.h"
 #include "sph/neighbours.h"
@@ -21,6 +26,8 @@
 
 typedef enum { BOUNDARY_DBC = 0, BOUNDARY_MDBC = 1 } BoundaryType;
 extern const char *const BoundaryTypes[];
+typedef enum { MDBC_FALLBACK_DBC = 0, MDBC_FALLBACK_SHEPARD = 1 } MdbcFallback;
+extern const char *const MdbcFallbacks[];
 
 // How a wall particle's density was found.
 typedef enum { BOUNDARY_FIT_NONE = 0, BOUNDARY_FIT_SHEPARD = 1, BOUNDARY_FIT_LINEAR = 2 } BoundaryFit;
@@ -29,14 +36,16 @@ typedef enum { BOUNDARY_FIT_NONE = 0, BOUNDARY_FIT_SHEPARD = 1, BOUNDARY_FIT_LIN
 
 typedef struct {
   BoundaryType type;
+  MdbcFallback fallback;
   PetscInt     cap, ghost_cap;
   PetscReal   *offset;    // owned particles' ghost-node offsets at t = 0, 3 each (swarm order)
   PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
   PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
+  PetscBool   *fitted;    // owned particles: a wall whose density the pass set (not integrated)
   PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
 } Boundary;
 
-// Reads -sph_boundary.
+// Reads -sph_boundary and -sph_mdbc_fallback.
 PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd);
 PetscErrorCode BoundaryDestroy(Boundary *bnd);
 // The halo width the boundary needs: the kernel support plus the skin, or for mdbc 3 supports
@@ -55,5 +64,10 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
 // extrapolated, ghost ones from their owners. own_group, own_x0: the owned particles' object and
 // position at t = 0 (moving walls: their offset turns with the motion at time t).
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[]);
+// Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
+static inline bool BoundaryFitted(const Boundary *bnd, PetscInt i)
+{
+  return bnd->type == BOUNDARY_MDBC && bnd->fitted[i];
+}
 // Prints the share of each BoundaryFit over the run (mdbc).
 PetscErrorCode BoundarySummary(MPI_Comm comm, const Boundary *bnd);
