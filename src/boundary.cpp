@@ -136,6 +136,18 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
   return BOUNDARY_FIT_LINEAR;
 }
 
+void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3])
+{
+  for (PetscInt d = 0; d < 3; d++) off[d] = off0[d];
+  if (mo->type != MOTION_ROTATION && mo->type != MOTION_ROTATION_SINE) return; // a translation leaves it
+  // The law is rigid: the ghost node moves as the point it was at t = 0.
+  const PetscReal g0[3] = {x0[0] + off0[0], x0[1] + off0[1], x0[2] + off0[2]};
+  PetscReal       xb[3], xg[3], v[3], a[3];
+  MotionEvaluate(mo, x0, t, xb, v, a);
+  MotionEvaluate(mo, g0, t, xg, v, a);
+  for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
+}
+
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[])
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
@@ -154,16 +166,9 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     bnd->fitted[i] = PETSC_FALSE;
     if (!IsWall(kind[s])) continue;
     const PetscReal *off0 = &bnd->offset[3 * i];
-    PetscReal        off[3] = {off0[0], off0[1], off0[2]};
-    if (off[0] * off[0] + off[1] * off[1] + off[2] * off[2] > reach2 || (!off[0] && !off[1] && !off[2])) continue; // no fluid reaches it
-    const Motion *mo = &geo->obj[own_group[i]].motion;
-    if (mo->type == MOTION_ROTATION || mo->type == MOTION_ROTATION_SINE) { // a rigid motion turns the offset as it turns the wall
-      const PetscReal *x0 = &own_x0[3 * i], g0[3] = {x0[0] + off0[0], x0[1] + off0[1], x0[2] + off0[2]};
-      PetscReal        xb[3], xg[3], v[3], a[3];
-      MotionEvaluate(mo, x0, t, xb, v, a);
-      MotionEvaluate(mo, g0, t, xg, v, a);
-      for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
-    }
+    PetscReal        off[3];
+    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2])) continue; // no fluid reaches it
+    BoundaryOffsetAt(&geo->obj[own_group[i]].motion, &own_x0[3 * i], off0, t, off);
     PetscReal         rb;
     const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &rb);
     nfit[fit]++;

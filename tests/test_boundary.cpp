@@ -6,6 +6,10 @@
 //  2. the Shepard fallback: with 3 fluid particles in reach of the ghost node the 4x4 system is
 //     singular and the density is sum m W / sum V W, computed here by brute force;
 //  3. with no fluid particle in reach, rho0.
+//  4. the ghost-node offsets of the geometry (GeometryGhostOffset) at chosen wall points of a
+//     hollow box with a lid (face, edge, corner), a solid box, a hollow cylinder (side, bottom,
+//     rim), a solid sphere and a sloping bed, against the mirror images by hand; the offset of
+//     a rotating wall turns with it, that of a translating one does not change.
 // Prints the largest errors; exits non-zero if one is above its tolerance.
 #include "sph/boundary.h"
 #include <random>
@@ -129,6 +133,61 @@ int main(int argc, char **argv)
     }
     PetscCall(CellListDestroy(&cl));
   }
+  // 4. Offsets: objects side by side along x (dp = 0.1), each point with its mirror image.
+  PetscCall(PetscOptionsInsertString(NULL, "-sph_dp 0.1 -sph_objects hb,sb,cy,sp,bed,water -hb_shape box -hb_kind wall -hb_hollow true -hb_lid true -hb_box 0,0,0,1,1,1 "
+                                           "-sb_shape box -sb_kind wall -sb_box 3,0,0,4,1,1 -cy_shape cylinder -cy_kind wall -cy_hollow true -cy_center 6,0.5,0 -cy_axis 0,0,1 -cy_radius 0.5 -cy_length 1 "
+                                           "-sp_shape sphere -sp_kind wall -sp_center 9,0.5,0.5 -sp_radius 0.5 -bed_shape bathymetry -bed_region 11,0,13,1 -bed_profile slope -bed_z0 0 -bed_slope_start 11 -bed_slope_angle 30 "
+                                           "-water_shape box -water_kind fluid -water_box 0.2,0.2,0.2,0.8,0.8,0.8"));
+  Geometry geo;
+  PetscCall(GeometrySetFromOptions(PETSC_COMM_WORLD, &geo));
+  const PetscReal s30 = 0.5, c30 = std::sqrt(3.0) / 2, zb = 2 * std::tan(PETSC_PI / 6) - 0.1; // a bed point 0.1 below the slope at x = 13
+  const struct {
+    PetscInt  group;
+    PetscReal x[3], off[3];
+  } cases[] = {
+    {0, {-0.05, 0.5, 0.5}, {0.1, 0, 0}},           {0, {0.5, 1.15, 0.5}, {0, -0.3, 0}},         {0, {-0.05, -0.05, 0.5}, {0.1, 0.1, 0}},
+    {0, {1.15, -0.05, 1.25}, {-0.3, 0.1, -0.5}},    {1, {3.1, 0.5, 0.5}, {-0.2, 0, 0}},          {1, {3.5, 0.5, 0.95}, {0, 0, 0.1}},
+    {2, {6.65, 0.5, 0.5}, {-0.3, 0, 0}},            {2, {6, 0.5, -0.05}, {0, 0, 0.1}},           {2, {6, 1.15, -0.15}, {0, -0.3, 0.3}},
+    {3, {9, 0.5, 0.8}, {0, 0, 0.4}},                {3, {9.15, 0.7, 0.5}, {0.3, 0.4, 0}},
+    {4, {13, 0.5, zb}, {-2 * 0.1 * c30 * s30, 0, 2 * 0.1 * c30 * c30}},
+  };
+  PetscReal worst_off = 0;
+  for (const auto &k : cases) {
+    PetscReal off[3], e = 0;
+    GeometryGhostOffset(&geo, k.group, k.x, off);
+    for (PetscInt d = 0; d < 3; d++) e = PetscMax(e, std::fabs(off[d] - k.off[d]));
+    worst_off = PetscMax(worst_off, e);
+    if (e > 1e-12) {
+      bad++;
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "object %s at (%g, %g, %g): offset (%g, %g, %g), expected (%g, %g, %g)\n", geo.obj[k.group].name, (double)k.x[0], (double)k.x[1], (double)k.x[2], (double)off[0], (double)off[1], (double)off[2], (double)k.off[0], (double)k.off[1], (double)k.off[2]));
+    }
+  }
+  // 5. A wall turning at omega about the z axis through (1, 0, 0): at t the offset (0.1, 0, 0)
+  // is turned by omega t; a sine translation leaves it.
+  Motion rot, sine;
+  PetscCall(PetscMemzero(&rot, sizeof(rot)));
+  PetscCall(PetscMemzero(&sine, sizeof(sine)));
+  rot.type      = MOTION_ROTATION;
+  rot.center[0] = 1;
+  rot.axis[2]   = 1;
+  rot.omega     = 2;
+  sine.type         = MOTION_SINE;
+  sine.direction[0] = 1;
+  sine.amplitude    = 0.05;
+  sine.period       = 1;
+  const PetscReal x0[3] = {0.5, 0.2, 0.3}, off0[3] = {0.1, 0, 0}, tr = 0.3;
+  PetscReal       offr[3], offs[3];
+  BoundaryOffsetAt(&rot, x0, off0, tr, offr);
+  BoundaryOffsetAt(&sine, x0, off0, tr, offs);
+  const PetscReal e_rot = PetscMax(std::fabs(offr[0] - 0.1 * std::cos(2 * tr)), PetscMax(std::fabs(offr[1] - 0.1 * std::sin(2 * tr)), std::fabs(offr[2])));
+  const PetscReal e_sin = PetscMax(std::fabs(offs[0] - 0.1), PetscMax(std::fabs(offs[1]), std::fabs(offs[2])));
+  worst_off             = PetscMax(worst_off, PetscMax(e_rot, e_sin));
+  if (e_rot > 1e-12 || e_sin > 1e-12) {
+    bad++;
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "moving walls: offset turned (%g, %g, %g), translated (%g, %g, %g)\n", (double)offr[0], (double)offr[1], (double)offr[2], (double)offs[0], (double)offs[1], (double)offs[2]));
+  }
+  PetscCall(GeometryDestroy(&geo));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "ghost-node offsets of box, cylinder, sphere and bed walls, turned and translated: largest error %.3e m (at most 1e-12)\n", (double)worst_off));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "linear density at face, edge and corner walls: largest relative error %.3e (at most 1e-12); Shepard fallback: %.3e (at most 1e-14); no fluid: |rho - rho0| = %g; %s\n", (double)worst_lin, (double)worst_shep, (double)worst_none, bad ? "FAIL" : "ok"));
   PetscCall(DomainDestroy(&dom));
   PetscCall(PetscFinalize());

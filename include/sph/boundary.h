@@ -60,6 +60,9 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost);
 // The extrapolated density at wall point xb with ghost node xb + off, from the particles of
 // cell list cl (sorted order: rho, m, kind; fluid, inlet and outlet ones count).
 BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b);
+// The ghost-node offset at time t of the wall particle at x0 at t = 0 with offset off0 then,
+// under motion mo: turned with a rotation, unchanged by a translation.
+void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3]);
 // mdbc (else nothing): the walls' rho, p, c in the cell-ordered arrays of the RHS, owned ones
 // extrapolated, ghost ones from their owners. own_group, own_x0: the owned particles' object and
 // position at t = 0 (moving walls: their offset turns with the motion at time t).
