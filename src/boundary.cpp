@@ -23,6 +23,7 @@ PetscErrorCode BoundaryDestroy(Boundary *bnd)
   PetscFunctionBeginUser;
   PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
+  PetscCall(PetscFree(bnd->fluid_cell));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -52,7 +53,7 @@ PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost)
+PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt ncell)
 {
   ParticleFields f;
 
@@ -70,6 +71,11 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost)
     PetscCall(PetscFree(bnd->rho_ghost));
     bnd->ghost_cap = (PetscInt)(1.2 * nghost) + 16;
     PetscCall(PetscMalloc1(bnd->ghost_cap, &bnd->rho_ghost));
+  }
+  if (ncell > bnd->cell_cap) { // a rebalance may give the rank a larger cell grid
+    PetscCall(PetscFree(bnd->fluid_cell));
+    bnd->cell_cap = ncell;
+    PetscCall(PetscMalloc1(bnd->cell_cap, &bnd->fluid_cell));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -148,6 +154,17 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
   for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
 }
 
+// Whether a cell within the neighbour reach of local cell c holds a fluid-side particle.
+static bool NearFluid(const CellList *cl, const PetscBool fluid_cell[], PetscInt c)
+{
+  const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]), R = cl->reach;
+  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
+    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++)
+      for (PetscInt i = PetscMax(ci - R, 0); i <= PetscMin(ci + R, cl->n[0] - 1); i++)
+        if (fluid_cell[(k * cl->n[1] + j) * cl->n[0] + i]) return true;
+  return false;
+}
+
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[])
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
@@ -156,6 +173,10 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   PetscFunctionBeginUser;
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscLogEventBegin(SPH_Boundary, 0, 0, 0, 0));
+  for (PetscInt c = 0; c < cl->ncell; c++) {
+    bnd->fluid_cell[c] = PETSC_FALSE;
+    for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !bnd->fluid_cell[c]; s++) bnd->fluid_cell[c] = (PetscBool)IsFluidSide(kind[s]);
+  }
   // Owned particles' values, read by the pair loop through the sorted arrays. Each wall's fit
   // reads only fluid densities: no order dependence.
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : nfit[:3])
@@ -167,7 +188,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     if (!IsWall(kind[s])) continue;
     const PetscReal *off0 = &bnd->offset[3 * i];
     PetscReal        off[3];
-    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2])) continue; // no fluid reaches it
+    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !NearFluid(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
     BoundaryOffsetAt(&geo->obj[own_group[i]].motion, &own_x0[3 * i], off0, t, off);
     PetscReal         rb;
     const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &rb);

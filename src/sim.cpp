@@ -319,7 +319,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(DomainImbalance(&sim->dom, n, sim->own_kind, &imb));
   sim->imbalance_max = PetscMax(sim->imbalance_max, imb);
   PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->sw, u));
-  PetscCall(BoundaryRebuild(&sim->bnd, sim->sw, sim->halo.n));
+  PetscCall(BoundaryRebuild(&sim->bnd, sim->sw, sim->halo.n, sim->cl.ncell));
   PetscCall(VecRestoreArrayWrite(sim->U, &u));
   sim->nrebuild++;
 

@@ -42,6 +42,8 @@ typedef struct {
   PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
   PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
   PetscBool   *fitted;    // owned particles: a wall whose density the pass set (not integrated)
+  PetscInt     cell_cap;
+  PetscBool   *fluid_cell; // per local cell of the cell list: holds a fluid-side particle
   PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
 } Boundary;
 
@@ -55,8 +57,8 @@ PetscReal BoundaryHaloWidth(const Boundary *bnd, PetscReal support, PetscReal sk
 // checkpoint from before mDBC has none).
 PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw);
 // After a rebuild (particles sorted, halo built): the owned offsets from the swarm, the arrays
-// for n owned particles and nghost ghosts.
-PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost);
+// for the owned particles, nghost ghosts and ncell cells of the cell list.
+PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt ncell);
 // The extrapolated density at wall point xb with ghost node xb + off, from the particles of
 // cell list cl (sorted order: rho, m, kind; fluid, inlet and outlet ones count).
 BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b);
@@ -64,7 +66,8 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
 // under motion mo: turned with a rotation, unchanged by a translation.
 void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3]);
 // mdbc (else nothing): the walls' rho, p, c in the cell-ordered arrays of the RHS, owned ones
-// extrapolated, ghost ones from their owners. own_group, own_x0: the owned particles' object and
+// with a fluid particle within a support extrapolated (the others' pressure acts on no fluid),
+// ghost ones from their owners. own_group, own_x0: the owned particles' object and
 // position at t = 0 (moving walls: their offset turns with the motion at time t).
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[]);
 // Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
