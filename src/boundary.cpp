@@ -34,10 +34,11 @@ PetscReal BoundaryHaloWidth(const Boundary *bnd, PetscReal support, PetscReal sk
 
 static inline bool IsWall(PetscInt kind) { return kind == KIND_WALL || kind == KIND_MOVING; }
 
-PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw)
+PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw, const Domain *dom, PetscReal support, PetscReal skin)
 {
   ParticleFields f;
-  PetscInt64     n[2] = {0, 0}; // walls, walls with a ghost node
+  PetscInt64     n[5] = {0, 0, 0, 0, 0}; // walls, walls with a ghost node, those with an offset along x, y, z
+  const PetscReal width = BoundaryHaloWidth(bnd, support, skin);
 
   PetscFunctionBeginUser;
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
@@ -46,10 +47,15 @@ PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw)
     if (IsWall(f.kind[i])) {
       n[0]++;
       n[1] += f.ghost[3 * i] != 0 || f.ghost[3 * i + 1] != 0 || f.ghost[3 * i + 2] != 0;
+      for (PetscInt d = 0; d < 3; d++) n[2 + d] += f.ghost[3 * i + d] != 0;
     }
   PetscCall(ParticlesRestoreFields(sw, &f));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, n, 2, MPIU_INT64, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, n, 5, MPIU_INT64, MPI_SUM, comm));
   PetscCheck(n[0] == 0 || n[1] > 0, comm, PETSC_ERR_ARG_WRONG, "-sph_boundary mdbc: none of the %" PetscInt64_FMT " wall particles has a ghost-node offset (dataset %s): a checkpoint from before mDBC? Restart it with -sph_boundary dbc", n[0], FIELD_GHOST);
+  for (PetscInt d = 0; d < 3; d++) {
+    const PetscReal L = dom->hi[d] - dom->lo[d];
+    PetscCheck(!dom->periodic[d] || !n[2 + d] || L >= 2 * width, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_boundary mdbc: %" PetscInt64_FMT " wall particles have ghost nodes offset along the periodic direction %c, whose period %g m must then be at least twice the mdbc halo width (3 kernel supports + skin) %g m", n[2 + d], (char)('x' + d), (double)L, (double)width);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

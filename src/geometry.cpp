@@ -547,23 +547,25 @@ static PetscReal HydrostaticPressure(const Geometry *geo, const Physics *ph, Pet
 
 // The point of the object's fluid-side surface nearest to wall site x: a container's inner
 // surface (a solid's own surface) from outside (inside); a bed's from its tangent plane.
-static void NearestSurfacePoint(const GeometryObject *o, PetscReal dp, const PetscReal x[3], PetscReal q[3])
+static void NearestSurfacePoint(const GeometryObject *o, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal q[3])
 {
   PetscReal r[3], along = 0, rad2 = 0;
   for (PetscInt d = 0; d < 3; d++) q[d] = x[d];
   switch (o->shape) {
   case SHAPE_BOX:
+    // A box's faces across a periodic direction are seams, not surfaces.
     if (o->hollow) { // clamped into the box: corners and edges give diagonal offsets
-      for (PetscInt d = 0; d < 3; d++) q[d] = PetscMin(PetscMax(x[d], o->box[d]), o->box[d + 3]);
+      for (PetscInt d = 0; d < 3; d++)
+        if (!periodic[d]) q[d] = PetscMin(PetscMax(x[d], o->box[d]), o->box[d + 3]);
     } else { // the nearest face
-      PetscInt  dmin = 0, side = 0;
+      PetscInt  dmin = -1, side = 0;
       PetscReal best = PETSC_MAX_REAL;
       for (PetscInt d = 0; d < 3; d++)
-        for (PetscInt e = 0; e < 2; e++) {
+        for (PetscInt e = 0; e < 2 && !periodic[d]; e++) {
           const PetscReal dist = e ? o->box[d + 3] - x[d] : x[d] - o->box[d];
           if (dist < best) best = dist, dmin = d, side = e;
         }
-      q[dmin] = o->box[dmin + 3 * side];
+      if (dmin >= 0) q[dmin] = o->box[dmin + 3 * side];
     }
     break;
   case SHAPE_CYLINDER: {
@@ -608,7 +610,7 @@ static void NearestSurfacePoint(const GeometryObject *o, PetscReal dp, const Pet
   }
 }
 
-void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscReal x[3], PetscReal off[3])
+void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3])
 {
   const GeometryObject *o = &geo->obj[group];
   PetscReal             q[3];
@@ -616,7 +618,7 @@ void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscReal x[
     for (PetscInt d = 0; d < 3; d++) off[d] = 0;
     return;
   }
-  NearestSurfacePoint(o, geo->dp, x, q);
+  NearestSurfacePoint(o, geo->dp, periodic, x, q);
   for (PetscInt d = 0; d < 3; d++) off[d] = 2 * (q[d] - x[d]);
 }
 
@@ -653,7 +655,7 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     // A moving wall starts with its law's velocity; MotionEvaluate gives x = x0 at t = 0.
     MotionEvaluate(&o->motion, s.x, 0, x, &pf.v[3 * i], a);
     for (PetscInt d = 0; d < 3; d++) pf.x[3 * i + d] = pf.x0[3 * i + d] = s.x[d];
-    GeometryGhostOffset(geo, s.group, s.x, &pf.ghost[3 * i]);
+    GeometryGhostOffset(geo, s.group, dom->periodic, s.x, &pf.ghost[3 * i]);
     pf.p[i]     = HydrostaticPressure(geo, ph, s.group, s.x);
     pf.rho[i]   = PhysicsDensity(ph, pf.p[i]);
     pf.m[i]     = m;

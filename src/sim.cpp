@@ -132,8 +132,10 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   for (PetscInt d = 0; d < 3; d++) {
     if (!per[d]) continue;
     // The lattice must continue across the seam, and a particle must not see two images of another.
-    const PetscReal L = dom[d + 3] - dom[d], cells = L / sim->geo.dp, width = BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin);
+    const PetscReal L = dom[d + 3] - dom[d], cells = L / sim->geo.dp, width = sim->ph.kernel.support + sim->skin;
     PetscCheck(std::fabs(cells - std::round(cells)) < 1e-6 * cells, sim->comm, PETSC_ERR_ARG_WRONG, "-sph_periodic %c: the period %g m is not a whole number of particle spacings dp = %g m (%g)", (char)('x' + d), (double)L, (double)sim->geo.dp, (double)cells);
+    // (The mdbc halo is wider and may hold two images of a particle: at most one lies within a
+    // support. BoundaryCheck asks more of a period a ghost-node offset crosses.)
     PetscCheck(L >= 2 * width, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_periodic %c: the period %g m must be at least twice the halo width (kernel support + skin) %g m", (char)('x' + d), (double)L, (double)width);
   }
   PetscCall(GeometryCheckDomain(sim->comm, &sim->geo, dom, dom + 3));
@@ -160,7 +162,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
     PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->sw));
     PetscCall(InOutCreateParticles(&sim->io, &sim->geo, &sim->ph, &sim->dom, sim->sw));
   }
-  PetscCall(BoundaryCheck(comm, &sim->bnd, sim->sw));
+  PetscCall(BoundaryCheck(comm, &sim->bnd, sim->sw, &sim->dom, sim->ph.kernel.support, sim->skin));
   PetscCall(HaloCreate(&sim->halo, BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin)));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin   = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));

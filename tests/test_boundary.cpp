@@ -8,7 +8,8 @@
 //  3. with no fluid particle in reach, rho0.
 //  4. the ghost-node offsets of the geometry (GeometryGhostOffset) at chosen wall points of a
 //     hollow box with a lid (face, edge, corner), a solid box, a hollow cylinder (side, bottom,
-//     rim), a solid sphere and a sloping bed, against the mirror images by hand; the offset of
+//     rim), a solid sphere and a sloping bed, against the mirror images by hand (also with y
+//     periodic: a box's y faces are then no surfaces); the offset of
 //     a rotating wall turns with it, that of a translating one does not change.
 // Prints the largest errors; exits non-zero if one is above its tolerance.
 #include "sph/boundary.h"
@@ -141,25 +142,29 @@ int main(int argc, char **argv)
   Geometry geo;
   PetscCall(GeometrySetFromOptions(PETSC_COMM_WORLD, &geo));
   const PetscReal s30 = 0.5, c30 = std::sqrt(3.0) / 2, zb = 2 * std::tan(PETSC_PI / 6) - 0.1; // a bed point 0.1 below the slope at x = 13
+  const PetscBool none[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE}, per_y[3] = {PETSC_FALSE, PETSC_TRUE, PETSC_FALSE};
+  // Last two: periodic along y, a box's y faces are seams; the solid box's point next to one
+  // takes the nearest other face, the hollow box's edge point the x face alone.
   const struct {
-    PetscInt  group;
-    PetscReal x[3], off[3];
+    PetscInt         group;
+    PetscReal        x[3], off[3];
+    const PetscBool *periodic;
   } cases[] = {
-    {0, {-0.05, 0.5, 0.5}, {0.1, 0, 0}},           {0, {0.5, 1.15, 0.5}, {0, -0.3, 0}},         {0, {-0.05, -0.05, 0.5}, {0.1, 0.1, 0}},
-    {0, {1.15, -0.05, 1.25}, {-0.3, 0.1, -0.5}},    {1, {3.1, 0.5, 0.5}, {-0.2, 0, 0}},          {1, {3.5, 0.5, 0.95}, {0, 0, 0.1}},
-    {2, {6.65, 0.5, 0.5}, {-0.3, 0, 0}},            {2, {6, 0.5, -0.05}, {0, 0, 0.1}},           {2, {6, 1.15, -0.15}, {0, -0.3, 0.3}},
-    {3, {9, 0.5, 0.8}, {0, 0, 0.4}},                {3, {9.15, 0.7, 0.5}, {0.3, 0.4, 0}},
-    {4, {13, 0.5, zb}, {-2 * 0.1 * c30 * s30, 0, 2 * 0.1 * c30 * c30}},
+    {0, {-0.05, 0.5, 0.5}, {0.1, 0, 0}, none},          {0, {0.5, 1.15, 0.5}, {0, -0.3, 0}, none},    {0, {-0.05, -0.05, 0.5}, {0.1, 0.1, 0}, none},
+    {0, {1.15, -0.05, 1.25}, {-0.3, 0.1, -0.5}, none},   {1, {3.1, 0.5, 0.5}, {-0.2, 0, 0}, none},     {1, {3.5, 0.5, 0.95}, {0, 0, 0.1}, none},
+    {2, {6.65, 0.5, 0.5}, {-0.3, 0, 0}, none},           {2, {6, 0.5, -0.05}, {0, 0, 0.1}, none},      {2, {6, 1.15, -0.15}, {0, -0.3, 0.3}, none},
+    {3, {9, 0.5, 0.8}, {0, 0, 0.4}, none},               {3, {9.15, 0.7, 0.5}, {0.3, 0.4, 0}, none},   {4, {13, 0.5, zb}, {-2 * 0.1 * c30 * s30, 0, 2 * 0.1 * c30 * c30}, none},
+    {1, {3.2, 0.05, 0.9}, {0, 0, 0.2}, per_y},           {0, {-0.05, -0.05, 0.5}, {0.1, 0, 0}, per_y},
   };
   PetscReal worst_off = 0;
   for (const auto &k : cases) {
     PetscReal off[3], e = 0;
-    GeometryGhostOffset(&geo, k.group, k.x, off);
+    GeometryGhostOffset(&geo, k.group, k.periodic, k.x, off);
     for (PetscInt d = 0; d < 3; d++) e = PetscMax(e, std::fabs(off[d] - k.off[d]));
     worst_off = PetscMax(worst_off, e);
     if (e > 1e-12) {
       bad++;
-      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "object %s at (%g, %g, %g): offset (%g, %g, %g), expected (%g, %g, %g)\n", geo.obj[k.group].name, (double)k.x[0], (double)k.x[1], (double)k.x[2], (double)off[0], (double)off[1], (double)off[2], (double)k.off[0], (double)k.off[1], (double)k.off[2]));
+      PetscCall(PetscPrintf(PETSC_COMM_WORLD, "object %s at (%g, %g, %g)%s: offset (%g, %g, %g), expected (%g, %g, %g)\n", geo.obj[k.group].name, (double)k.x[0], (double)k.x[1], (double)k.x[2], k.periodic == per_y ? ", periodic along y" : "", (double)off[0], (double)off[1], (double)off[2], (double)k.off[0], (double)k.off[1], (double)k.off[2]));
     }
   }
   // 5. A wall turning at omega about the z axis through (1, 0, 0): at t the offset (0.1, 0, 0)

@@ -53,9 +53,10 @@ PetscErrorCode BoundaryDestroy(Boundary *bnd);
 // The halo width the boundary needs: the kernel support plus the skin, or for mdbc 3 supports
 // plus the skin (a ghost node lies up to 2 supports from its wall particle, its fluid one more).
 PetscReal BoundaryHaloWidth(const Boundary *bnd, PetscReal support, PetscReal skin);
-// With mdbc, a case with wall particles of which none has a ghost node is an error (a
-// checkpoint from before mDBC has none).
-PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw);
+// With mdbc, errors: a case with wall particles of which none has a ghost node (a checkpoint
+// from before mDBC has none); a ghost-node offset along a periodic direction whose period is
+// less than twice the mdbc halo width (the halo holds images one period away only).
+PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw, const Domain *dom, PetscReal support, PetscReal skin);
 // After a rebuild (particles sorted, halo built): the owned offsets from the swarm, the arrays
 // for the owned particles, nghost ghosts and ncell cells of the cell list.
 PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt ncell);

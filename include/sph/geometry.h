@@ -103,8 +103,9 @@ PetscErrorCode GeometryDestroy(Geometry *geo);
 // The vector from wall site x of object `group` to its mirror image across the object's
 // fluid-side surface (the mDBC ghost node, boundary.h): twice the way to the nearest point of
 // a container's inner surface (diagonal at its corners and edges), of a solid's surface, or of
-// a bed's tangent plane. Zero for a fluid object.
-void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscReal x[3], PetscReal off[3]);
+// a bed's tangent plane. A box's faces across a periodic direction are not surfaces. Zero for
+// a fluid object.
+void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3]);
 // A name given in option list (e.g. "-sph_objects") that prefixes options: 1 to
 // GEOMETRY_NAME_LEN - 1 letters, digits or '_', starting with a letter.
 PetscErrorCode ObjectCheckName(MPI_Comm comm, const char list[], const char name[]);
