@@ -28,6 +28,11 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(sphcore PUBLIC OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(sphcore PUBLIC -Wall -Wextra -Wno-unused-parameter)
+# The pair loop is an OpenMP simd loop: sqrt() without errno has no branch, so it vectorises.
+target_compile_options(sphcore PUBLIC -fno-math-errno)
+if(NOT OpenMP_CXX_FOUND)
+  target_compile_options(sphcore PUBLIC -fopenmp-simd)
+endif()
 
 add_executable(sph src/main.cpp)
 target_link_libraries(sph PRIVATE sphcore)

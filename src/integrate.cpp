@@ -1,6 +1,9 @@
 // The SPH right-hand side F(t, U) and the time-step limit.
 #include "sph/sim.h"
 #include "sph/log.h"
+#ifdef _OPENMP
+  #include <omp.h>
+#endif
 
 static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
 {
@@ -38,6 +41,106 @@ PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)
     }
   PetscCall(VecRestoreArray(sim->U, &u));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Per-thread neighbour lists with room for nbcap each (grows rarely: with the fullest cell).
+// The real arrays start on 64-byte boundaries, so that the vectorised loop splits every list
+// alike (no alignment peeling that could differ between threads or runs): the sums are the
+// same on any number of threads and ranks.
+static PetscErrorCode RhsWorkReserveNeighbours(RhsWork *w, PetscInt nbcap)
+{
+  PetscInt nt = 1;
+
+  PetscFunctionBeginUser;
+#ifdef _OPENMP
+  nt = omp_get_max_threads();
+#endif
+  if (nbcap <= w->nb_cap && nt <= w->nb_threads) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscFree2(w->nb, w->nb_raw));
+  w->nb_cap     = ((PetscInt)(1.2 * nbcap) + 16 + 7) / 8 * 8;
+  w->nb_threads = nt;
+  PetscCall(PetscMalloc2(nt * w->nb_cap, &w->nb, 4 * nt * w->nb_cap + 8, &w->nb_raw));
+  w->nb_real = (PetscReal *)(((uintptr_t)w->nb_raw + 63) & ~(uintptr_t)63);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static inline void RhsWorkNeighbourBuffers(const RhsWork *w, PetscInt **nb, PetscReal **dx, PetscReal **dy, PetscReal **dz, PetscReal **r2)
+{
+  PetscInt tid = 0;
+#ifdef _OPENMP
+  tid = omp_get_thread_num();
+#endif
+  PetscReal *b = w->nb_real + 4 * tid * w->nb_cap;
+  *nb          = w->nb + tid * w->nb_cap;
+  *dx          = b;
+  *dy          = b + w->nb_cap;
+  *dz          = b + 2 * w->nb_cap;
+  *r2          = b + 3 * w->nb_cap;
+}
+
+// Keeps the neighbours that are not fixed walls, in order.
+static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
+{
+  PetscInt m = 0;
+  for (PetscInt q = 0; q < n; q++) {
+    nb[m] = nb[q];
+    dx[m] = dx[q];
+    dy[m] = dy[q];
+    dz[m] = dz[q];
+    r2[m] = r2[q];
+    m += kind[nb[q]] != KIND_WALL;
+  }
+  return m;
+}
+
+// Adds neighbour q of sorted position s to the sums. A function of its own so that its arrays
+// are scalarised after inlining (an OpenMP simd loop cannot vectorise arrays declared in its body).
+template <KernelType K, bool Series>
+static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt q, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu)
+{
+  const ptrdiff_t t     = nb[q]; // a 64-bit index: the gathers need no conversions
+  const PetscReal dx[3] = {bx[q], by[q], bz[q]};
+  const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
+  PairSum         one   = {0, {0, 0, 0}, {0, 0, 0}, 0};
+  PairInteractionOf<K, Series>(ph, dx, std::sqrt(br2[q]), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(fluid & ((w->kind[t] == KIND_FLUID) | (w->kind[t] == KIND_OUTLET))), &one);
+  drho += one.drho;
+  a0 += one.acc[0];
+  a1 += one.acc[1];
+  a2 += one.acc[2];
+  x0 += one.xsph[0];
+  x1 += one.xsph[1];
+  x2 += one.xsph[2];
+  mu = PetscMax(mu, one.mu_max);
+}
+
+// The sum of PairInteraction over the n neighbours of sorted position s, in SIMD lanes. Out of
+// line (one call per particle), so that tools/vec_report can check that it is vectorised.
+template <KernelType K, bool Series>
+__attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+{
+  PetscReal drho = 0, a0 = 0, a1 = 0, a2 = 0, x0 = 0, x1 = 0, x2 = 0, mu = 0;
+#pragma omp simd reduction(+ : drho, a0, a1, a2, x0, x1, x2) reduction(max : mu)
+  for (PetscInt q = 0; q < n; q++) PairAdd<K, Series>(ph, w, s, fluid, q, nb, bx, by, bz, br2, drho, a0, a1, a2, x0, x1, x2, mu);
+  *sum = {drho, {a0, a1, a2}, {x0, x1, x2}, mu};
+}
+
+// NeighbourSum with the kernel and the series test fixed at compile time.
+static inline void NeighbourSumOf(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+{
+  const bool series = w->p[s] >= ph->p_series;
+  switch (ph->kernel.type) {
+  case KERNEL_WENDLAND:
+    if (series) NeighbourSum<KERNEL_WENDLAND, true>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+    else NeighbourSum<KERNEL_WENDLAND, false>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+    break;
+  case KERNEL_QUINTIC:
+    if (series) NeighbourSum<KERNEL_QUINTIC, true>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+    else NeighbourSum<KERNEL_QUINTIC, false>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+    break;
+  default:
+    if (series) NeighbourSum<KERNEL_CUBIC, true>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+    else NeighbourSum<KERNEL_CUBIC, false>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+  }
 }
 
 PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
@@ -83,10 +186,16 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       }
   }
 
+  const PetscInt nbcap = CellListMaxCandidates(cl);
+  PetscCall(RhsWorkReserveNeighbours(w, nbcap));
+
   // One pass over the neighbours of each owned particle: each particle sums its own
   // contributions (a gather: no atomics, and the same order on any number of ranks).
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax) reduction(+ : npairs)
   for (PetscInt c = 0; c < cl->ncell; c++) {
+    PetscInt  *nb = NULL;
+    PetscReal *bx, *by, *bz, *br2;
+    RhsWorkNeighbourBuffers(w, &nb, &bx, &by, &bz, &br2);
     const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]);
     const PetscInt R           = cl->reach;
     PetscBool      near_active = PETSC_FALSE;
@@ -105,12 +214,10 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0};
       const bool     fluid = kindi == KIND_FLUID || kindi == KIND_OUTLET; // an outlet's buffer flows on as fluid
       if (kindi != KIND_INLET && (kindi != KIND_WALL || near_active)) { // an inlet's buffer follows its law alone
-        CellListForNeighbours(cl, s, c, ph->kernel.support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
-          if (kindi == KIND_WALL && w->kind[t] == KIND_WALL) return; // fixed walls: no relative motion
-          npairs++;
-          const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-          PairInteraction(ph, dx, std::sqrt(r2), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(fluid && (w->kind[t] == KIND_FLUID || w->kind[t] == KIND_OUTLET)), &sum);
-        });
+        PetscInt n = CellListNeighbours(cl, s, c, ph->kernel.support2, nb, bx, by, bz, br2);
+        if (kindi == KIND_WALL) n = DropWalls(w->kind, n, nb, bx, by, bz, br2); // fixed walls: no relative motion
+        npairs += n;
+        NeighbourSumOf(ph, w, s, fluid, n, nb, bx, by, bz, br2, &sum);
       }
       // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h).
       fi[6] = kindi == KIND_INLET || (!fluid && InOutZone(&sim->io, &cl->xs[3 * s])) ? 0 : sum.drho;

@@ -48,8 +48,10 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   ph->B    = ph->rho0 * ph->c0 * ph->c0 / ph->gamma;
   ph->eta2 = 0.01 * h * h;
   PetscCall(KernelSetUp(&ph->kernel, ktype, h));
-  ph->delta_coef = 2.0 * ph->delta * h * ph->c0;
+  ph->delta_coef = ph->delta_sph == DELTA_SPH_NONE ? 0.0 : 2.0 * ph->delta * h * ph->c0;
   ph->nu4        = 4.0 * ph->nu;
+  // |e| = rho0 |g . dx| / (B + p) <= rho0 |g| support / (B + p); without fourtakas e is not used
+  ph->p_series = ph->delta_sph != DELTA_SPH_FOURTAKAS ? PETSC_MIN_REAL : 100.0 * ph->rho0 * std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]) * ph->kernel.support - ph->B;
   // Taylor coefficients of (1 + e)^a - 1, a = 1/gamma: a e + a(a-1)/2 e^2 + a(a-1)(a-2)/6 e^3 + ...
   const PetscReal a = 1.0 / ph->gamma;
   ph->hydro[0]      = a;

@@ -42,6 +42,8 @@ sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -tes
 sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
 # The default thread count: one per rank on several ranks unless OMP_NUM_THREADS or -sph_threads
 # asks for more (ranks sharing cores would otherwise oversubscribe them).
+# The pair loop is vectorised (packed sqrt and divisions in each kernel's NeighbourSum).
+add_test(NAME vectorised_pair_loop COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/vec_report $<TARGET_FILE:sphcore>)
 add_test(NAME threads_default_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "time loop on 2 ranks x 1 threads"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 5 -sph_output_dir threads_default ${SPH_OPTS})
 add_test(NAME threads_option_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "time loop on 2 ranks x 2 threads"

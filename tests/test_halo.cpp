@@ -80,12 +80,21 @@ int main(int argc, char **argv)
   std::vector<PetscInt64> gown(mine.begin(), mine.end());
   PetscCall(CellListCreate(&dom, layers, split, &cl));
   PetscCall(CellListBuild(&cl, &dom, n, u.data(), gown.data(), halo.n, halo.state, halo.gid, STATE_DOF));
+  const PetscInt         cap = CellListMaxCandidates(&cl);
+  std::vector<PetscInt>  nb(cap);
+  std::vector<PetscReal> dx(cap), dy(cap), dz(cap), r2(cap);
   for (PetscInt c = 0; c < cl.ncell; c++)
     for (PetscInt s = cl.start[c]; s < cl.start[c + 1]; s++) {
       if (cl.order[s] >= n) continue;
       const PetscInt64        gi = cl.gs[s];
       std::vector<PetscInt64> a, b;
-      CellListForNeighbours(&cl, s, c, radius * radius, [&](PetscInt t, const PetscReal *, PetscReal) { a.push_back(cl.gs[t]); });
+      const PetscInt          m = CellListNeighbours(&cl, s, c, radius * radius, nb.data(), dx.data(), dy.data(), dz.data(), r2.data());
+      for (PetscInt q = 0; q < m; q++) {
+        const PetscInt  t    = nb[q];
+        const PetscReal e[3] = {cl.xs[3 * s] - cl.xs[3 * t], cl.xs[3 * s + 1] - cl.xs[3 * t + 1], cl.xs[3 * s + 2] - cl.xs[3 * t + 2]};
+        if (e[0] != dx[q] || e[1] != dy[q] || e[2] != dz[q] || e[0] * e[0] + e[1] * e[1] + e[2] * e[2] != r2[q]) bad_nb++; // the offsets it returns
+        a.push_back(cl.gs[t]);
+      }
       for (PetscInt j = 0; j < N; j++) {
         PetscReal r2 = 0;
         for (PetscInt d = 0; d < 3; d++) {

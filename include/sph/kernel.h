@@ -22,66 +22,63 @@ PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h);
 //   cubic (Monaghan & Lattanzio 1985), q < 2:  sigma (1 - 3/2 q^2 + 3/4 q^3) for q < 1, sigma/4 (2 - q)^3 for 1 <= q < 2
 //   Wendland C2 (Wendland 1995), q < 2:        sigma (1 - q/2)^4 (2q + 1)
 //   quintic spline (Morris et al. 1997), q < 3: sigma ((3 - q)^5 - 6 (2 - q)^5 + 15 (1 - q)^5), terms only where positive
-static inline PetscReal KernelW(const Kernel *k, PetscReal r)
+// Each piece is computed and the right one selected (no branches), so that loops over
+// neighbours vectorise; KernelWOf<type> and KernelFOf<type> fix the type at compile time.
+template <KernelType T>
+static inline PetscReal KernelWOf(const Kernel *k, PetscReal r)
 {
   const PetscReal q = r * k->inv_h;
-  switch (k->type) {
-  case KERNEL_WENDLAND: {
-    if (q >= 2.0) return 0.0;
-    const PetscReal t = 1.0 - 0.5 * q, t2 = t * t;
-    return k->sigma * t2 * t2 * (2.0 * q + 1.0);
-  }
-  case KERNEL_QUINTIC: {
-    if (q >= 3.0) return 0.0;
-    const PetscReal a = 3.0 - q, a2 = a * a;
-    PetscReal       w = a2 * a2 * a;
-    if (q < 2.0) {
-      const PetscReal b = 2.0 - q, b2 = b * b;
-      w -= 6.0 * b2 * b2 * b;
-      if (q < 1.0) {
-        const PetscReal c = 1.0 - q, c2 = c * c;
-        w += 15.0 * c2 * c2 * c;
-      }
-    }
-    return k->sigma * w;
-  }
-  default: { // KERNEL_CUBIC
-    if (q >= 2.0) return 0.0;
-    if (q < 1.0) return k->sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+  if constexpr (T == KERNEL_WENDLAND) {
+    const PetscReal t = 1.0 - 0.5 * q, t2 = t * t, w = k->sigma * t2 * t2 * (2.0 * q + 1.0);
+    return q >= 2.0 ? 0.0 : w;
+  } else if constexpr (T == KERNEL_QUINTIC) {
+    const PetscReal a = 3.0 - q, a2 = a * a, b = 2.0 - q, b2 = b * b, c = 1.0 - q, c2 = c * c;
+    const PetscReal w3 = a2 * a2 * a, w2 = w3 - 6.0 * b2 * b2 * b, w1 = w2 + 15.0 * c2 * c2 * c;
+    const PetscReal w = k->sigma * (q < 1.0 ? w1 : q < 2.0 ? w2 : w3); // then the select: no conditional load
+    return q >= 3.0 ? 0.0 : w;
+  } else {
     const PetscReal t = 2.0 - q;
-    return k->sigma * 0.25 * t * t * t;
-  }
+    const PetscReal in = k->sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q), out = k->sigma * 0.25 * t * t * t;
+    return q >= 2.0 ? 0.0 : q < 1.0 ? in : out;
   }
 }
 
 // (dW/dr)/r, so that grad_i W_ij = KernelF(r) * (x_i - x_j). Finite (and negative) at r = 0 for
 // all three kernels, so (x_ij . grad_i W_ij)/r_ij^2 = KernelF(r_ij) needs no regularisation.
-static inline PetscReal KernelF(const Kernel *k, PetscReal r)
+template <KernelType T>
+static inline PetscReal KernelFOf(const Kernel *k, PetscReal r)
 {
   const PetscReal q = r * k->inv_h;
+  if constexpr (T == KERNEL_WENDLAND) { // dW/dq = -5 q (1 - q/2)^3 sigma
+    const PetscReal t = 1.0 - 0.5 * q, f = -5.0 * k->cF * t * t * t;
+    return q >= 2.0 ? 0.0 : f;
+  } else if constexpr (T == KERNEL_QUINTIC) { // dW/dq = -5 sigma ((3 - q)^4 - 6 (2 - q)^4 + 15 (1 - q)^4)
+    const PetscReal in = k->cF * (-120.0 + q * q * (120.0 - 50.0 * q)); // q < 1: the bracket is 24 q - 24 q^3 + 10 q^4
+    const PetscReal a = 3.0 - q, a2 = a * a, b = 2.0 - q, b2 = b * b;
+    const PetscReal d3 = a2 * a2, d2 = d3 - 6.0 * b2 * b2;
+    const PetscReal out = -5.0 * k->cF * (q < 2.0 ? d2 : d3) / q;
+    return q >= 3.0 ? 0.0 : q < 1.0 ? in : out;
+  } else {
+    const PetscReal c = k->cF, t = 2.0 - q;
+    const PetscReal in = c * (-3.0 + 2.25 * q), out = -c * 0.75 * t * t / q;
+    return q >= 2.0 ? 0.0 : q < 1.0 ? in : out;
+  }
+}
+
+static inline PetscReal KernelW(const Kernel *k, PetscReal r)
+{
   switch (k->type) {
-  case KERNEL_WENDLAND: { // dW/dq = -5 q (1 - q/2)^3 sigma
-    if (q >= 2.0) return 0.0;
-    const PetscReal t = 1.0 - 0.5 * q;
-    return -5.0 * k->cF * t * t * t;
+  case KERNEL_WENDLAND: return KernelWOf<KERNEL_WENDLAND>(k, r);
+  case KERNEL_QUINTIC: return KernelWOf<KERNEL_QUINTIC>(k, r);
+  default: return KernelWOf<KERNEL_CUBIC>(k, r);
   }
-  case KERNEL_QUINTIC: { // dW/dq = -5 sigma ((3 - q)^4 - 6 (2 - q)^4 + 15 (1 - q)^4)
-    if (q >= 3.0) return 0.0;
-    if (q < 1.0) return k->cF * (-120.0 + q * q * (120.0 - 50.0 * q)); // the bracket is 24 q - 24 q^3 + 10 q^4
-    const PetscReal a = 3.0 - q, a2 = a * a;
-    PetscReal       d = a2 * a2;
-    if (q < 2.0) {
-      const PetscReal b = 2.0 - q, b2 = b * b;
-      d -= 6.0 * b2 * b2;
-    }
-    return -5.0 * k->cF * d / q;
-  }
-  default: { // KERNEL_CUBIC
-    const PetscReal c = k->cF;
-    if (q >= 2.0) return 0.0;
-    if (q < 1.0) return c * (-3.0 + 2.25 * q);
-    const PetscReal t = 2.0 - q;
-    return -c * 0.75 * t * t / q;
-  }
+}
+
+static inline PetscReal KernelF(const Kernel *k, PetscReal r)
+{
+  switch (k->type) {
+  case KERNEL_WENDLAND: return KernelFOf<KERNEL_WENDLAND>(k, r);
+  case KERNEL_QUINTIC: return KernelFOf<KERNEL_QUINTIC>(k, r);
+  default: return KernelFOf<KERNEL_CUBIC>(k, r);
   }
 }

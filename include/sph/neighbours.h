@@ -26,22 +26,40 @@ PetscErrorCode CellListDestroy(CellList *cl);
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
                              PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride);
 
-// Calls f(t, dx, r2) for every sorted position t != s within sqrt(r2max) of sorted position s,
-// cell by cell in a fixed order, dx = x_s - x_t.
-template <class Fn>
-static inline void CellListForNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, Fn &&f)
+// The neighbours of sorted position s (in local cell `cell`): every sorted position t != s within
+// sqrt(r2max), cell by cell in a fixed order, written to nb[] with dx = x_s - x_t in dx[], dy[],
+// dz[] and r2 = |dx|^2 in r2[]; returns their number. The arrays need room for the candidates,
+// CellListMaxCandidates. Compacted lists let the pair loop run over neighbours only, in SIMD.
+static inline PetscInt CellListNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   const PetscInt  ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal xi = cl->xs[3 * s], yi = cl->xs[3 * s + 1], zi = cl->xs[3 * s + 2];
   const PetscInt  R  = cl->reach;
+  PetscInt        n  = 0;
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
     for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
       const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
-      for (PetscInt t = t0; t < t1; t++) {
-        const PetscReal dx[3] = {xi - cl->xs[3 * t], yi - cl->xs[3 * t + 1], zi - cl->xs[3 * t + 2]};
-        const PetscReal r2    = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        if (r2 < r2max && t != s) f(t, dx, r2);
+      for (PetscInt t = t0; t < t1; t++) { // branch-free: write every candidate, keep those in reach
+        const PetscReal ex = xi - cl->xs[3 * t], ey = yi - cl->xs[3 * t + 1], ez = zi - cl->xs[3 * t + 2];
+        const PetscReal e2 = ex * ex + ey * ey + ez * ez;
+        nb[n] = t;
+        dx[n] = ex;
+        dy[n] = ey;
+        dz[n] = ez;
+        r2[n] = e2;
+        n += (e2 < r2max) & (t != s);
       }
     }
+  return n;
+}
+
+// The most candidates CellListNeighbours can visit for one particle: (2 reach + 1)^3 sub-cells
+// of the fullest one.
+static inline PetscInt CellListMaxCandidates(const CellList *cl)
+{
+  PetscInt occ = 0;
+  for (PetscInt c = 0; c < cl->ncell; c++) occ = PetscMax(occ, cl->start[c + 1] - cl->start[c]);
+  const PetscInt side = 2 * cl->reach + 1;
+  return side * side * side * occ;
 }

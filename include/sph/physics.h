@@ -27,6 +27,7 @@ typedef struct {
   PetscReal    hydro[4];  // (1 + e)^(1/gamma) - 1 = e (hydro[0] + e (hydro[1] + e (hydro[2] + e hydro[3]))) + O(e^5)
   PetscReal    nu;        // kinematic viscosity [m^2/s] of the laminar term (0: off)
   PetscReal    nu4;       // 4 nu
+  PetscReal    p_series;  // from this pressure up, |e| <= 0.01 in PhysicsHydrostaticDensityDifference for any pair in reach
   Kernel       kernel;
 } Physics;
 
@@ -77,10 +78,13 @@ static inline PetscReal PhysicsViscousTimeStep(const Physics *ph)
 // by its series to e^4 (|e| is about gamma |g| h / c0^2, 1e-3 in practice) or pow() beyond
 // |e| = 0.01. Fourtakas et al. write rho0 ((1 + rho0 g . (x_j - x_i) / B)^(1/gamma) - 1),
 // the same difference taken about p = 0, exact at the free surface only.
+// Series: the caller knows |e| <= 0.01 (p_i >= ph->p_series): no pow() branch, so that the
+// pair loop vectorises; the result is the same.
+template <bool Series = false>
 static inline PetscReal PhysicsHydrostaticDensityDifference(const Physics *ph, const PetscReal dx[3], PetscReal rho_i, PetscReal p_i)
 {
   const PetscReal e = -ph->rho0 * (ph->g[0] * dx[0] + ph->g[1] * dx[1] + ph->g[2] * dx[2]) / (ph->B + p_i);
-  if (std::fabs(e) > 0.01) return rho_i * (std::pow(1.0 + e, 1.0 / ph->gamma) - 1.0);
+  if (!Series && std::fabs(e) > 0.01) return rho_i * (std::pow(1.0 + e, 1.0 / ph->gamma) - 1.0);
   return rho_i * e * (ph->hydro[0] + e * (ph->hydro[1] + e * (ph->hydro[2] + e * ph->hydro[3])));
 }
 
@@ -94,46 +98,46 @@ typedef struct {
 
 // One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j, i and j's density,
 // pressure, speed of sound; m_j its mass; fluid_pair: both are fluid (XSPH and density
-// diffusion act between fluid particles only).
+// diffusion act between fluid particles only). K: the kernel (ph->kernel.type); Series: as for
+// PhysicsHydrostaticDensityDifference. Straight-line code with selects, no branches, so that
+// the loop over neighbours vectorises.
+template <KernelType K, bool Series>
+static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
+                                     PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
+                                     PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
+{
+  const PetscReal F     = KernelFOf<K>(&ph->kernel, r); // grad_i W = F dx, and F = (dx . grad_i W)/r^2
+  const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+  // Continuity: d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
+  s->drho += m_j * vdotr * F;
+  // Momentum: pressure + Monaghan's artificial viscosity (only for approaching pairs: mu < 0)
+  const PetscReal mu    = ph->kernel.h * PetscMin(vdotr, 0.0) / (r * r + ph->eta2);
+  const PetscReal irhob = 2.0 / (rho_i + rho_j), cb = 0.5 * (c_i + c_j); // 1/rho_ij, rho_ij = (rho_i + rho_j)/2
+  const PetscReal pi_ij = (-ph->alpha * cb * mu + ph->beta * mu * mu) * irhob;
+  s->mu_max             = PetscMax(s->mu_max, -mu);
+  const PetscReal coef  = -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j) + pi_ij) * F;
+  // Laminar viscosity (Lo & Shao 2002): d v_i/dt += sum_j 4 nu m_j/(rho_i + rho_j) (dx . grad_i W)/r^2 (v_i - v_j); nu4 = 0 when off
+  const PetscReal visc = 0.5 * ph->nu4 * m_j * irhob * F;
+  for (PetscInt d = 0; d < 3; d++) s->acc[d] += coef * dx[d] + visc * dv[d];
+  // Density diffusion: d rho_i/dt += 2 delta h c0 sum_j ((rho_i - rho_j) + (rho_j^H - rho_i^H)) (dx . grad_i W)/r^2 m_j/rho_j,
+  // the hydrostatic part rho_j^H - rho_i^H only with Fourtakas et al. (F < 0: rho_i moves towards rho_j); delta_coef = 0 when off.
+  const PetscReal rhoH  = PhysicsHydrostaticDensityDifference<Series>(ph, dx, rho_i, p_i); // computed in any case: no conditional loads
+  const PetscReal hydro = ph->delta_sph == DELTA_SPH_FOURTAKAS ? rhoH : 0.0;
+  const PetscReal diff  = ph->delta_coef * (rho_i - rho_j + hydro) * F * m_j / rho_j;
+  // XSPH: v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
+  const PetscReal w = m_j * irhob * KernelWOf<K>(&ph->kernel, r);
+  s->drho += fluid_pair ? diff : 0.0;
+  for (PetscInt d = 0; d < 3; d++) s->xsph[d] -= fluid_pair ? w * dv[d] : 0.0;
+}
+
+// The same with the kernel chosen at run time.
 static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
                                    PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
                                    PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
 {
-  const PetscReal F     = KernelF(&ph->kernel, r); // grad_i W = F dx, and F = (dx . grad_i W)/r^2
-  const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
-  // Continuity: d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
-  s->drho += m_j * vdotr * F;
-  // Momentum: pressure + Monaghan's artificial viscosity (only for approaching pairs)
-  PetscReal pi_ij = 0.0;
-  if (vdotr < 0.0) {
-    const PetscReal mu   = ph->kernel.h * vdotr / (r * r + ph->eta2);
-    const PetscReal rhob = 0.5 * (rho_i + rho_j), cb = 0.5 * (c_i + c_j);
-    pi_ij                = (-ph->alpha * cb * mu + ph->beta * mu * mu) / rhob;
-    if (-mu > s->mu_max) s->mu_max = -mu;
-  }
-  const PetscReal coef = -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j) + pi_ij) * F;
-  s->acc[0] += coef * dx[0];
-  s->acc[1] += coef * dx[1];
-  s->acc[2] += coef * dx[2];
-  // Laminar viscosity (Lo & Shao 2002): d v_i/dt += sum_j 4 nu m_j/(rho_i + rho_j) (dx . grad_i W)/r^2 (v_i - v_j)
-  if (ph->nu > 0) {
-    const PetscReal visc = ph->nu4 * m_j / (rho_i + rho_j) * F;
-    s->acc[0] += visc * dv[0];
-    s->acc[1] += visc * dv[1];
-    s->acc[2] += visc * dv[2];
-  }
-  if (fluid_pair) {
-    if (ph->delta_sph != DELTA_SPH_NONE) {
-      // Density diffusion: d rho_i/dt += 2 delta h c0 sum_j ((rho_i - rho_j) + (rho_j^H - rho_i^H)) (dx . grad_i W)/r^2 m_j/rho_j,
-      // the hydrostatic part rho_j^H - rho_i^H only with Fourtakas et al. (F < 0: rho_i moves towards rho_j).
-      PetscReal drho = rho_i - rho_j;
-      if (ph->delta_sph == DELTA_SPH_FOURTAKAS) drho += PhysicsHydrostaticDensityDifference(ph, dx, rho_i, p_i);
-      s->drho += ph->delta_coef * drho * F * m_j / rho_j;
-    }
-    // XSPH: v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
-    const PetscReal w = m_j / (0.5 * (rho_i + rho_j)) * KernelW(&ph->kernel, r);
-    s->xsph[0] -= w * dv[0];
-    s->xsph[1] -= w * dv[1];
-    s->xsph[2] -= w * dv[2];
+  switch (ph->kernel.type) {
+  case KERNEL_WENDLAND: PairInteractionOf<KERNEL_WENDLAND, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s); break;
+  case KERNEL_QUINTIC: PairInteractionOf<KERNEL_QUINTIC, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s); break;
+  default: PairInteractionOf<KERNEL_CUBIC, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s);
   }
 }
