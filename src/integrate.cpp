@@ -10,8 +10,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscFunctionBeginUser;
   if (n > w->cap) { // grows rarely (the cell list grows with it)
     PetscCall(PetscFree6(w->v, w->rho, w->p, w->c, w->m, w->kind));
+    PetscCall(PetscFree2(w->P, w->V));
     w->cap = (PetscInt)(1.2 * n) + 16;
     PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->p, w->cap, &w->c, w->cap, &w->m, w->cap, &w->kind));
+    PetscCall(PetscMalloc2(w->cap, &w->P, w->cap, &w->V));
   }
   if (!w->active) PetscCall(PetscMalloc1(ncell, &w->active));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -101,8 +103,9 @@ static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool
   const ptrdiff_t t     = nb[q]; // a 64-bit index: the gathers need no conversions
   const PetscReal dx[3] = {bx[q], by[q], bz[q]};
   const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-  PairSum         one   = {0, {0, 0, 0}, {0, 0, 0}, 0};
-  PairInteractionOf<K, Series>(ph, dx, std::sqrt(br2[q]), dv, w->rho[s], w->rho[t], w->p[s], w->p[t], w->c[s], w->c[t], w->m[t], (PetscBool)(fluid & ((w->kind[t] == KIND_FLUID) | (w->kind[t] == KIND_OUTLET))), &one);
+  const PairParticle a = {w->rho[s], w->p[s], w->c[s], w->m[s], w->P[s], w->V[s]}, b = {w->rho[t], w->p[t], w->c[t], w->m[t], w->P[t], w->V[t]};
+  PairSum            one = {0, {0, 0, 0}, {0, 0, 0}, 0};
+  PairInteractionOf<K, Series>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & ((w->kind[t] == KIND_FLUID) | (w->kind[t] == KIND_OUTLET))), &one);
   drho += one.drho;
   a0 += one.acc[0];
   a1 += one.acc[1];
@@ -174,6 +177,9 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->rho[s]           = ui[6];
     PhysicsEOS(ph, ui[6], &w->p[s], &w->c[s]);
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
+    const PairParticle a = PairParticleOf(w->rho[s], w->p[s], w->c[s], w->m[s]);
+    w->P[s]             = a.P;
+    w->V[s]             = a.V;
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
   }
   // A fixed wall particle with no moving particle in reach has nothing to compute.

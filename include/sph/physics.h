@@ -96,48 +96,58 @@ typedef struct {
   PetscReal mu_max; // max |mu_ij|, for the time step
 } PairSum;
 
-// One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j, i and j's density,
-// pressure, speed of sound; m_j its mass; fluid_pair: both are fluid (XSPH and density
-// diffusion act between fluid particles only). K: the kernel (ph->kernel.type); Series: as for
-// PhysicsHydrostaticDensityDifference. Straight-line code with selects, no branches, so that
-// the loop over neighbours vectorises.
+// What the pair terms need of each particle: density, pressure, speed of sound, mass, and the
+// quotients P = p/rho^2 and V = m/rho, computed once per particle rather than once per pair.
+typedef struct {
+  PetscReal rho, p, c, m, P, V;
+} PairParticle;
+
+static inline PairParticle PairParticleOf(PetscReal rho, PetscReal p, PetscReal c, PetscReal m)
+{
+  return {rho, p, c, m, p / (rho * rho), m / rho};
+}
+
+// One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j; a and b: particles i
+// and j; fluid_pair: both are fluid (XSPH and density diffusion act between fluid particles
+// only). K: the kernel (ph->kernel.type); Series: as for PhysicsHydrostaticDensityDifference.
+// Straight-line code with selects, no branches, so that the loop over neighbours vectorises.
 template <KernelType K, bool Series>
-static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
-                                     PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
-                                     PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
+static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3], const PairParticle &a, const PairParticle &b, PetscBool fluid_pair, PairSum *s)
 {
   const PetscReal F     = KernelFOf<K>(&ph->kernel, r); // grad_i W = F dx, and F = (dx . grad_i W)/r^2
   const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
   // Continuity: d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
-  s->drho += m_j * vdotr * F;
+  s->drho += b.m * vdotr * F;
   // Momentum: pressure + Monaghan's artificial viscosity (only for approaching pairs: mu < 0)
   const PetscReal mu    = ph->kernel.h * PetscMin(vdotr, 0.0) / (r * r + ph->eta2);
-  const PetscReal irhob = 2.0 / (rho_i + rho_j), cb = 0.5 * (c_i + c_j); // 1/rho_ij, rho_ij = (rho_i + rho_j)/2
+  const PetscReal irhob = 2.0 / (a.rho + b.rho), cb = 0.5 * (a.c + b.c); // 1/rho_ij, rho_ij = (rho_i + rho_j)/2
   const PetscReal pi_ij = (-ph->alpha * cb * mu + ph->beta * mu * mu) * irhob;
   s->mu_max             = PetscMax(s->mu_max, -mu);
-  const PetscReal coef  = -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j) + pi_ij) * F;
+  const PetscReal coef  = -b.m * (a.P + b.P + pi_ij) * F; // P = p/rho^2
   // Laminar viscosity (Lo & Shao 2002): d v_i/dt += sum_j 4 nu m_j/(rho_i + rho_j) (dx . grad_i W)/r^2 (v_i - v_j); nu4 = 0 when off
-  const PetscReal visc = 0.5 * ph->nu4 * m_j * irhob * F;
+  const PetscReal visc = 0.5 * ph->nu4 * b.m * irhob * F;
   for (PetscInt d = 0; d < 3; d++) s->acc[d] += coef * dx[d] + visc * dv[d];
   // Density diffusion: d rho_i/dt += 2 delta h c0 sum_j ((rho_i - rho_j) + (rho_j^H - rho_i^H)) (dx . grad_i W)/r^2 m_j/rho_j,
   // the hydrostatic part rho_j^H - rho_i^H only with Fourtakas et al. (F < 0: rho_i moves towards rho_j); delta_coef = 0 when off.
-  const PetscReal rhoH  = PhysicsHydrostaticDensityDifference<Series>(ph, dx, rho_i, p_i); // computed in any case: no conditional loads
+  const PetscReal rhoH  = PhysicsHydrostaticDensityDifference<Series>(ph, dx, a.rho, a.p); // computed in any case: no conditional loads
   const PetscReal hydro = ph->delta_sph == DELTA_SPH_FOURTAKAS ? rhoH : 0.0;
-  const PetscReal diff  = ph->delta_coef * (rho_i - rho_j + hydro) * F * m_j / rho_j;
+  const PetscReal diff  = ph->delta_coef * (a.rho - b.rho + hydro) * F * b.V; // V = m/rho
   // XSPH: v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
-  const PetscReal w = m_j * irhob * KernelWOf<K>(&ph->kernel, r);
+  const PetscReal w = b.m * irhob * KernelWOf<K>(&ph->kernel, r);
   s->drho += fluid_pair ? diff : 0.0;
   for (PetscInt d = 0; d < 3; d++) s->xsph[d] -= fluid_pair ? w * dv[d] : 0.0;
 }
 
-// The same with the kernel chosen at run time.
+// The same with the kernel chosen at run time, for particles i and j given by density,
+// pressure, speed of sound (and m_j).
 static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
                                    PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
                                    PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
 {
+  const PairParticle a = PairParticleOf(rho_i, p_i, c_i, 0.0), b = PairParticleOf(rho_j, p_j, c_j, m_j);
   switch (ph->kernel.type) {
-  case KERNEL_WENDLAND: PairInteractionOf<KERNEL_WENDLAND, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s); break;
-  case KERNEL_QUINTIC: PairInteractionOf<KERNEL_QUINTIC, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s); break;
-  default: PairInteractionOf<KERNEL_CUBIC, false>(ph, dx, r, dv, rho_i, rho_j, p_i, p_j, c_i, c_j, m_j, fluid_pair, s);
+  case KERNEL_WENDLAND: PairInteractionOf<KERNEL_WENDLAND, false>(ph, dx, r, dv, a, b, fluid_pair, s); break;
+  case KERNEL_QUINTIC: PairInteractionOf<KERNEL_QUINTIC, false>(ph, dx, r, dv, a, b, fluid_pair, s); break;
+  default: PairInteractionOf<KERNEL_CUBIC, false>(ph, dx, r, dv, a, b, fluid_pair, s);
   }
 }

@@ -14,6 +14,7 @@
 typedef struct {
   PetscInt   cap;
   PetscReal *v, *rho, *p, *c, *m;
+  PetscReal *P, *V;   // p/rho^2 and m/rho (PairParticle)
   PetscInt  *kind;
   PetscBool *active; // per local cell: holds a particle that is not a fixed wall
   PetscInt   nb_cap, nb_threads; // neighbour lists: room per thread, threads
