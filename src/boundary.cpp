@@ -1,6 +1,9 @@
 // Wall densities: DBC or mDBC (boundary.h).
 #include "sph/boundary.h"
 #include "sph/log.h"
+#ifdef _OPENMP
+  #include <omp.h>
+#endif
 
 const char *const BoundaryTypes[] = {"dbc", "mdbc", "BoundaryType", "BOUNDARY_", NULL};
 const char *const MdbcFallbacks[] = {"dbc", "shepard", "MdbcFallback", "MDBC_FALLBACK_", NULL};
@@ -24,6 +27,7 @@ PetscErrorCode BoundaryDestroy(Boundary *bnd)
   PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
   PetscCall(PetscFree(bnd->fluid_cell));
+  PetscCall(PetscFree2(bnd->nb, bnd->nb_real));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -117,23 +121,25 @@ static PetscReal Solve4(PetscReal A[4][4], PetscReal b[4], PetscReal y[4])
 
 static inline bool IsFluidSide(PetscInt kind) { return kind == KIND_FLUID || kind == KIND_INLET || kind == KIND_OUTLET; }
 
-BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b)
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b)
 {
   const Kernel   *k     = &ph->kernel;
   const PetscReal xg[3] = {xb[0] + off[0], xb[1] + off[1], xb[2] + off[2]};
   PetscReal       A[4][4] = {{0}}, b[4] = {0, 0, 0, 0}, y[4];
   PetscInt        nfluid = 0;
-  CellListForPoint(cl, xg, CellListCellOf(cl, dom, xg), k->support2, [&](PetscInt t, const PetscReal dx[3], PetscReal r2) {
-    if (!IsFluidSide(kind[t])) return;
-    const PetscReal r = std::sqrt(r2), W = KernelW(k, r), F = KernelF(k, r), V = m[t] / rho[t];
-    const PetscReal row[4] = {W, F * dx[0], F * dx[1], F * dx[2]}; // W and grad_g W
+  const PetscInt  n      = CellListNeighboursOf(cl, xg, -1, CellListCellOf(cl, dom, xg), k->support2, nb, dx, dy, dz, r2);
+  for (PetscInt q = 0; q < n; q++) {
+    const PetscInt t = nb[q];
+    if (!IsFluidSide(kind[t])) continue;
+    const PetscReal e[3] = {dx[q], dy[q], dz[q]}, r = std::sqrt(r2[q]), W = KernelW(k, r), F = KernelF(k, r), Vt = m[t] / rho[t];
+    const PetscReal row[4] = {W, F * e[0], F * e[1], F * e[2]}; // W and grad_g W
     for (PetscInt i = 0; i < 4; i++) {
-      A[i][0] += V * row[i];
-      for (PetscInt j = 0; j < 3; j++) A[i][j + 1] += V * row[i] * dx[j];
+      A[i][0] += Vt * row[i];
+      for (PetscInt j = 0; j < 3; j++) A[i][j + 1] += Vt * row[i] * e[j];
       b[i] += m[t] * row[i];
     }
     nfluid++;
-  });
+  }
   if (!nfluid) {
     *rho_b = ph->rho0;
     return BOUNDARY_FIT_NONE;
@@ -171,7 +177,24 @@ static bool NearFluid(const CellList *cl, const PetscBool fluid_cell[], PetscInt
   return false;
 }
 
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], const PetscReal m[], const PetscInt kind[])
+// Per-thread candidate lists with room for nbcap each (grows rarely: with the fullest cell).
+static PetscErrorCode BoundaryReserveNeighbours(Boundary *bnd, PetscInt nbcap)
+{
+  PetscInt nt = 1;
+
+  PetscFunctionBeginUser;
+#ifdef _OPENMP
+  nt = omp_get_max_threads();
+#endif
+  if (nbcap <= bnd->nb_cap && nt <= bnd->nb_threads) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscFree2(bnd->nb, bnd->nb_real));
+  bnd->nb_cap     = (PetscInt)(1.2 * nbcap) + 16;
+  bnd->nb_threads = nt;
+  PetscCall(PetscMalloc2(nt * bnd->nb_cap, &bnd->nb, 4 * nt * bnd->nb_cap, &bnd->nb_real));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[])
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
   PetscInt64      nfit[3] = {0, 0, 0};
@@ -179,6 +202,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   PetscFunctionBeginUser;
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscLogEventBegin(SPH_Boundary, 0, 0, 0, 0));
+  PetscCall(BoundaryReserveNeighbours(bnd, CellListMaxCandidates(cl)));
   for (PetscInt c = 0; c < cl->ncell; c++) {
     bnd->fluid_cell[c] = PETSC_FALSE;
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !bnd->fluid_cell[c]; s++) bnd->fluid_cell[c] = (PetscBool)IsFluidSide(kind[s]);
@@ -196,8 +220,12 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     PetscReal        off[3];
     if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !NearFluid(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
     BoundaryOffsetAt(&geo->obj[own_group[i]].motion, &own_x0[3 * i], off0, t, off);
-    PetscReal         rb;
-    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, &rb);
+    PetscInt tid = 0;
+#ifdef _OPENMP
+    tid = omp_get_thread_num();
+#endif
+    PetscReal        *buf = bnd->nb_real + 4 * tid * bnd->nb_cap, rb;
+    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, bnd->nb + tid * bnd->nb_cap, buf, buf + bnd->nb_cap, buf + 2 * bnd->nb_cap, buf + 3 * bnd->nb_cap, &rb);
     nfit[fit]++;
     if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
       bnd->rho[i]    = rb;
@@ -213,6 +241,9 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     const PetscInt i = cl->order[s];
     rho[s]           = i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown];
     PhysicsEOS(ph, rho[s], &p[s], &c[s]);
+    const PairParticle a = PairParticleOf(rho[s], p[s], c[s], m[s]);
+    P[s]                 = a.P;
+    V[s]                 = a.V;
   }
   PetscCall(PetscLogEventEnd(SPH_Boundary, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -30,12 +30,26 @@ struct Cloud {
   }
 };
 
-// The cloud binned; its rho, m and kind in the cell list's order.
-static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, std::vector<PetscReal> &rho, std::vector<PetscReal> &m, std::vector<PetscInt> &kind)
+// Sorted arrays and candidate lists for BoundaryExtrapolate.
+struct Sorted {
+  std::vector<PetscReal> rho, m, dx, dy, dz, r2;
+  std::vector<PetscInt>  kind, nb;
+};
+
+// The cloud binned; its rho, m and kind in the cell list's order, room for the candidates.
+static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, Sorted &o)
 {
   PetscFunctionBeginUser;
   const PetscInt n = (PetscInt)c.m.size();
   PetscCall(CellListBuild(cl, dom, n, c.x.data(), c.gid.data(), 0, NULL, NULL, 3));
+  const size_t nc = (size_t)CellListMaxCandidates(cl);
+  o.nb.resize(nc);
+  o.dx.resize(nc);
+  o.dy.resize(nc);
+  o.dz.resize(nc);
+  o.r2.resize(nc);
+  std::vector<PetscReal> &rho = o.rho, &m = o.m;
+  std::vector<PetscInt>  &kind = o.kind;
   rho.resize(n);
   m.resize(n);
   kind.resize(n);
@@ -45,6 +59,11 @@ static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, std::
     kind[s] = c.kind[cl->order[s]];
   }
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static BoundaryFit Extrapolate(const Physics *ph, const CellList *cl, const Domain *dom, Sorted &o, const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b)
+{
+  return BoundaryExtrapolate(ph, cl, dom, o.rho.data(), o.m.data(), o.kind.data(), xb, off, o.nb.data(), o.dx.data(), o.dy.data(), o.dz.data(), o.r2.data(), rho_b);
 }
 
 int main(int argc, char **argv)
@@ -65,8 +84,7 @@ int main(int argc, char **argv)
     PetscCall(KernelSetUp(&ph.kernel, (KernelType)kt, (kt == KERNEL_QUINTIC ? 1.0 : 1.2) * dp));
     CellList cl;
     PetscCall(CellListCreate(&dom, 1, 1, &cl));
-    std::vector<PetscReal> rho, m;
-    std::vector<PetscInt>  kind;
+    Sorted so;
 
     // 1. Fluid in [0, 8 dp]^3, sites moved at random; walls below it are not fluid and must not count.
     Cloud                                  c;
@@ -81,7 +99,7 @@ int main(int argc, char **argv)
             for (PetscInt d = 0; d < 3; d++) p[d] += U(gen) * dp;
           c.Add(p, fluid ? a + b[0] * p[0] + b[1] * p[1] + b[2] * p[2] : 2 * a, m0, fluid ? KIND_FLUID : KIND_WALL);
         }
-    PetscCall(Bin(c, &dom, &cl, rho, m, kind));
+    PetscCall(Bin(c, &dom, &cl, so));
     // Walls under the middle of the bottom face, under an edge, at the corner, 1 and 2 layers deep.
     const PetscReal walls[][3] = {{4.5, 4.5, -0.5}, {4.5, 4.5, -1.5}, {-0.5, 4.5, -0.5}, {-1.5, 4.5, -0.5}, {-0.5, -0.5, -0.5}, {-1.5, -0.5, -1.5}};
     for (const auto &w : walls) {
@@ -90,7 +108,7 @@ int main(int argc, char **argv)
         xb[d]  = w[d] * dp;
         off[d] = w[d] < 0 ? -2 * xb[d] : 0; // the mirror image across the cube's faces
       }
-      const BoundaryFit fit = BoundaryExtrapolate(&ph, &cl, &dom, rho.data(), m.data(), kind.data(), xb, off, &rb);
+      const BoundaryFit fit = Extrapolate(&ph, &cl, &dom, so, xb, off, &rb);
       const PetscReal   err = std::fabs(rb - (a + b[0] * xb[0] + b[1] * xb[1] + b[2] * xb[2])) / a;
       worst_lin             = PetscMax(worst_lin, err);
       if (fit != BOUNDARY_FIT_LINEAR || err > 1e-12) {
@@ -110,9 +128,9 @@ int main(int argc, char **argv)
       sm += m0 * W;
       sv += m0 / r3[q] * W;
     }
-    PetscCall(Bin(c3, &dom, &cl, rho, m, kind));
+    PetscCall(Bin(c3, &dom, &cl, so));
     PetscReal         rs;
-    const BoundaryFit fs  = BoundaryExtrapolate(&ph, &cl, &dom, rho.data(), m.data(), kind.data(), xb, off, &rs);
+    const BoundaryFit fs  = Extrapolate(&ph, &cl, &dom, so, xb, off, &rs);
     const PetscReal   es  = std::fabs(rs - sm / sv) / a;
     worst_shep            = PetscMax(worst_shep, es);
     if (fs != BOUNDARY_FIT_SHEPARD || es > 1e-14) {
@@ -124,9 +142,9 @@ int main(int argc, char **argv)
     Cloud           c0;
     const PetscReal far[3] = {0.05, 0.05, 0.5 * dp + 1.01 * ph.kernel.support};
     c0.Add(far, 1005, m0, KIND_FLUID);
-    PetscCall(Bin(c0, &dom, &cl, rho, m, kind));
+    PetscCall(Bin(c0, &dom, &cl, so));
     PetscReal         rn;
-    const BoundaryFit fn = BoundaryExtrapolate(&ph, &cl, &dom, rho.data(), m.data(), kind.data(), xb, off, &rn);
+    const BoundaryFit fn = Extrapolate(&ph, &cl, &dom, so, xb, off, &rn);
     worst_none           = PetscMax(worst_none, std::fabs(rn - a));
     if (fn != BOUNDARY_FIT_NONE || rn != a) {
       bad++;
