@@ -27,7 +27,6 @@ PetscErrorCode BoundaryDestroy(Boundary *bnd)
   PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
   PetscCall(PetscFree(bnd->fluid_cell));
-  PetscCall(PetscFree2(bnd->nb, bnd->nb_real));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -177,24 +176,7 @@ static bool NearFluid(const CellList *cl, const PetscBool fluid_cell[], PetscInt
   return false;
 }
 
-// Per-thread candidate lists with room for nbcap each (grows rarely: with the fullest cell).
-static PetscErrorCode BoundaryReserveNeighbours(Boundary *bnd, PetscInt nbcap)
-{
-  PetscInt nt = 1;
-
-  PetscFunctionBeginUser;
-#ifdef _OPENMP
-  nt = omp_get_max_threads();
-#endif
-  if (nbcap <= bnd->nb_cap && nt <= bnd->nb_threads) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscFree2(bnd->nb, bnd->nb_real));
-  bnd->nb_cap     = (PetscInt)(1.2 * nbcap) + 16;
-  bnd->nb_threads = nt;
-  PetscCall(PetscMalloc2(nt * bnd->nb_cap, &bnd->nb, 4 * nt * bnd->nb_cap, &bnd->nb_real));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[])
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], PetscInt nb[], PetscReal nb_real[], PetscInt nb_cap)
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
   PetscInt64      nfit[3] = {0, 0, 0};
@@ -202,7 +184,6 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   PetscFunctionBeginUser;
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscLogEventBegin(SPH_Boundary, 0, 0, 0, 0));
-  PetscCall(BoundaryReserveNeighbours(bnd, CellListMaxCandidates(cl)));
   for (PetscInt c = 0; c < cl->ncell; c++) {
     bnd->fluid_cell[c] = PETSC_FALSE;
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !bnd->fluid_cell[c]; s++) bnd->fluid_cell[c] = (PetscBool)IsFluidSide(kind[s]);
@@ -224,8 +205,8 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
 #ifdef _OPENMP
     tid = omp_get_thread_num();
 #endif
-    PetscReal        *buf = bnd->nb_real + 4 * tid * bnd->nb_cap, rb;
-    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, bnd->nb + tid * bnd->nb_cap, buf, buf + bnd->nb_cap, buf + 2 * bnd->nb_cap, buf + 3 * bnd->nb_cap, &rb);
+    PetscReal        *buf = nb_real + 4 * tid * nb_cap, rb;
+    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, nb + tid * nb_cap, buf, buf + nb_cap, buf + 2 * nb_cap, buf + 3 * nb_cap, &rb);
     nfit[fit]++;
     if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
       bnd->rho[i]    = rb;

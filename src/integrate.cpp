@@ -182,7 +182,6 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->V[s]             = a.V;
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
   }
-  PetscCall(BoundaryApply(&sim->bnd, ph, &sim->geo, &sim->dom, cl, halo, nown, sim->own_group, sim->own_x0, t, w->rho, w->p, w->c, w->P, w->V, w->m, w->kind));
   // A fixed wall particle with no moving particle in reach has nothing to compute.
   for (PetscInt c = 0; c < cl->ncell; c++) {
     w->active[c] = PETSC_FALSE;
@@ -195,6 +194,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
 
   const PetscInt nbcap = CellListMaxCandidates(cl);
   PetscCall(RhsWorkReserveNeighbours(w, nbcap));
+  PetscCall(BoundaryApply(&sim->bnd, ph, &sim->geo, &sim->dom, cl, halo, nown, sim->own_group, sim->own_x0, t, w->rho, w->p, w->c, w->P, w->V, w->m, w->kind, w->nb, w->nb_real, w->nb_cap));
 
   // One pass over the neighbours of each owned particle: each particle sums its own
   // contributions (a gather: no atomics, and the same order on any number of ranks).

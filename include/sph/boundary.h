@@ -44,9 +44,6 @@ typedef struct {
   PetscBool   *fitted;    // owned particles: a wall whose density the pass set (not integrated)
   PetscInt     cell_cap;
   PetscBool   *fluid_cell; // per local cell of the cell list: holds a fluid-side particle
-  PetscInt     nb_cap, nb_threads; // per-thread candidate lists of the fits, room for nb_cap each
-  PetscInt    *nb;
-  PetscReal   *nb_real;   // per thread: dx, dy, dz, r2 of each
   PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
 } Boundary;
 
@@ -74,8 +71,9 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
 // cell-ordered arrays of the RHS, owned ones with a fluid particle within a support
 // extrapolated (the others' pressure acts on no fluid), ghost ones from their owners.
 // own_group, own_x0: the owned particles' object and position at t = 0 (moving walls: their
-// offset turns with the motion at time t).
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[]);
+// offset turns with the motion at time t). nb, nb_real: the RHS's per-thread candidate lists,
+// room for nb_cap >= CellListMaxCandidates(cl) each (nb_real: dx, dy, dz, r2 blocks).
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], PetscInt nb[], PetscReal nb_real[], PetscInt nb_cap);
 // Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
 static inline bool BoundaryFitted(const Boundary *bnd, PetscInt i)
 {
