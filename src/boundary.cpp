@@ -1,9 +1,6 @@
 // Wall densities: DBC or mDBC (boundary.h).
 #include "sph/boundary.h"
 #include "sph/log.h"
-#ifdef _OPENMP
-  #include <omp.h>
-#endif
 
 const char *const BoundaryTypes[] = {"dbc", "mdbc", "BoundaryType", "BOUNDARY_", NULL};
 const char *const MdbcFallbacks[] = {"dbc", "shepard", "MdbcFallback", "MDBC_FALLBACK_", NULL};
@@ -165,18 +162,7 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
   for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
 }
 
-// Whether a cell within the neighbour reach of local cell c holds a fluid-side particle.
-static bool NearFluid(const CellList *cl, const PetscBool fluid_cell[], PetscInt c)
-{
-  const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]), R = cl->reach;
-  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
-    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++)
-      for (PetscInt i = PetscMax(ci - R, 0); i <= PetscMin(ci + R, cl->n[0] - 1); i++)
-        if (fluid_cell[(k * cl->n[1] + j) * cl->n[0] + i]) return true;
-  return false;
-}
-
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], PetscInt nb[], PetscReal nb_real[], PetscInt nb_cap)
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], const NeighbourLists *lists)
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
   PetscInt64      nfit[3] = {0, 0, 0};
@@ -184,10 +170,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   PetscFunctionBeginUser;
   if (bnd->type != BOUNDARY_MDBC) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscLogEventBegin(SPH_Boundary, 0, 0, 0, 0));
-  for (PetscInt c = 0; c < cl->ncell; c++) {
-    bnd->fluid_cell[c] = PETSC_FALSE;
-    for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !bnd->fluid_cell[c]; s++) bnd->fluid_cell[c] = (PetscBool)IsFluidSide(kind[s]);
-  }
+  CellListFlagCells(cl, bnd->fluid_cell, [&](PetscInt s) { return IsFluidSide(kind[s]); });
   // Owned particles' values, read by the pair loop through the sorted arrays. Each wall's fit
   // reads only fluid densities: no order dependence.
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : nfit[:3])
@@ -199,14 +182,12 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     if (!IsWall(kind[s])) continue;
     const PetscReal *off0 = &bnd->offset[3 * i];
     PetscReal        off[3];
-    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !NearFluid(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
+    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
     BoundaryOffsetAt(&geo->obj[own_group[i]].motion, &own_x0[3 * i], off0, t, off);
-    PetscInt tid = 0;
-#ifdef _OPENMP
-    tid = omp_get_thread_num();
-#endif
-    PetscReal        *buf = nb_real + 4 * tid * nb_cap, rb;
-    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, nb + tid * nb_cap, buf, buf + nb_cap, buf + 2 * nb_cap, buf + 3 * nb_cap, &rb);
+    PetscInt  *nb;
+    PetscReal *dx, *dy, *dz, *r2, rb;
+    NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);
+    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, nb, dx, dy, dz, r2, &rb);
     nfit[fit]++;
     if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
       bnd->rho[i]    = rb;
@@ -220,11 +201,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
   for (PetscInt s = 0; s < cl->np; s++) {
     if (!IsWall(kind[s])) continue;
     const PetscInt i = cl->order[s];
-    rho[s]           = i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown];
-    PhysicsEOS(ph, rho[s], &p[s], &c[s]);
-    const PairParticle a = PairParticleOf(rho[s], p[s], c[s], m[s]);
-    P[s]                 = a.P;
-    V[s]                 = a.V;
+    PairParticleSetEOS(ph, s, i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown], m, rho, p, c, P, V);
   }
   PetscCall(PetscLogEventEnd(SPH_Boundary, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

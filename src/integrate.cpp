@@ -1,9 +1,6 @@
 // The SPH right-hand side F(t, U) and the time-step limit.
 #include "sph/sim.h"
 #include "sph/log.h"
-#ifdef _OPENMP
-  #include <omp.h>
-#endif
 
 static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
 {
@@ -43,41 +40,6 @@ PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)
     }
   PetscCall(VecRestoreArray(sim->U, &u));
   PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// Per-thread neighbour lists with room for nbcap each (grows rarely: with the fullest cell).
-// The real arrays start on 64-byte boundaries, so that the vectorised loop splits every list
-// alike (no alignment peeling that could differ between threads or runs): the sums are the
-// same on any number of threads and ranks.
-static PetscErrorCode RhsWorkReserveNeighbours(RhsWork *w, PetscInt nbcap)
-{
-  PetscInt nt = 1;
-
-  PetscFunctionBeginUser;
-#ifdef _OPENMP
-  nt = omp_get_max_threads();
-#endif
-  if (nbcap <= w->nb_cap && nt <= w->nb_threads) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscFree2(w->nb, w->nb_raw));
-  w->nb_cap     = ((PetscInt)(1.2 * nbcap) + 16 + 7) / 8 * 8;
-  w->nb_threads = nt;
-  PetscCall(PetscMalloc2(nt * w->nb_cap, &w->nb, 4 * nt * w->nb_cap + 8, &w->nb_raw));
-  w->nb_real = (PetscReal *)(((uintptr_t)w->nb_raw + 63) & ~(uintptr_t)63);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static inline void RhsWorkNeighbourBuffers(const RhsWork *w, PetscInt **nb, PetscReal **dx, PetscReal **dy, PetscReal **dz, PetscReal **r2)
-{
-  PetscInt tid = 0;
-#ifdef _OPENMP
-  tid = omp_get_thread_num();
-#endif
-  PetscReal *b = w->nb_real + 4 * tid * w->nb_cap;
-  *nb          = w->nb + tid * w->nb_cap;
-  *dx          = b;
-  *dy          = b + w->nb_cap;
-  *dz          = b + 2 * w->nb_cap;
-  *r2          = b + 3 * w->nb_cap;
 }
 
 // Keeps the neighbours that are not fixed walls, in order.
@@ -174,45 +136,24 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->v[3 * s]         = ui[3];
     w->v[3 * s + 1]     = ui[4];
     w->v[3 * s + 2]     = ui[5];
-    w->rho[s]           = ui[6];
-    PhysicsEOS(ph, ui[6], &w->p[s], &w->c[s]);
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
-    const PairParticle a = PairParticleOf(w->rho[s], w->p[s], w->c[s], w->m[s]);
-    w->P[s]             = a.P;
-    w->V[s]             = a.V;
+    PairParticleSetEOS(ph, s, ui[6], w->m, w->rho, w->p, w->c, w->P, w->V);
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
   }
   // A fixed wall particle with no moving particle in reach has nothing to compute.
-  for (PetscInt c = 0; c < cl->ncell; c++) {
-    w->active[c] = PETSC_FALSE;
-    for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++)
-      if (w->kind[s] != KIND_WALL) {
-        w->active[c] = PETSC_TRUE;
-        break;
-      }
-  }
+  CellListFlagCells(cl, w->active, [&](PetscInt s) { return w->kind[s] != KIND_WALL; });
 
-  const PetscInt nbcap = CellListMaxCandidates(cl);
-  PetscCall(RhsWorkReserveNeighbours(w, nbcap));
-  PetscCall(BoundaryApply(&sim->bnd, ph, &sim->geo, &sim->dom, cl, halo, nown, sim->own_group, sim->own_x0, t, w->rho, w->p, w->c, w->P, w->V, w->m, w->kind, w->nb, w->nb_real, w->nb_cap));
+  PetscCall(NeighbourListsReserve(&w->lists, CellListMaxCandidates(cl)));
+  PetscCall(BoundaryApply(&sim->bnd, ph, &sim->geo, &sim->dom, cl, halo, nown, sim->own_group, sim->own_x0, t, w->rho, w->p, w->c, w->P, w->V, w->m, w->kind, &w->lists));
 
   // One pass over the neighbours of each owned particle: each particle sums its own
   // contributions (a gather: no atomics, and the same order on any number of ranks).
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax) reduction(+ : npairs)
   for (PetscInt c = 0; c < cl->ncell; c++) {
-    PetscInt  *nb = NULL;
+    PetscInt  *nb;
     PetscReal *bx, *by, *bz, *br2;
-    RhsWorkNeighbourBuffers(w, &nb, &bx, &by, &bz, &br2);
-    const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]);
-    const PetscInt R           = cl->reach;
-    PetscBool      near_active = PETSC_FALSE;
-    for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1) && !near_active; k++)
-      for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1) && !near_active; j++)
-        for (PetscInt i = PetscMax(ci - R, 0); i <= PetscMin(ci + R, cl->n[0] - 1); i++)
-          if (w->active[(k * cl->n[1] + j) * cl->n[0] + i]) {
-            near_active = PETSC_TRUE;
-            break;
-          }
+    NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
+    const bool near_active = CellListAnyNear(cl, w->active, c);
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++) {
       const PetscInt i = cl->order[s];
       if (i >= nown) continue; // ghosts get their RHS on their owner

@@ -78,3 +78,27 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   PetscCall(PetscLogEventEnd(SPH_Neighbours, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+PetscErrorCode NeighbourListsReserve(NeighbourLists *nl, PetscInt cap)
+{
+  PetscInt nt = 1;
+
+  PetscFunctionBeginUser;
+#ifdef _OPENMP
+  nt = omp_get_max_threads();
+#endif
+  if (cap <= nl->cap && nt <= nl->threads) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscFree2(nl->nb, nl->raw));
+  nl->cap     = ((PetscInt)(1.2 * cap) + 16 + 7) / 8 * 8;
+  nl->threads = nt;
+  PetscCall(PetscMalloc2(nt * nl->cap, &nl->nb, 4 * nt * nl->cap + 8, &nl->raw));
+  nl->real = (PetscReal *)(((uintptr_t)nl->raw + 63) & ~(uintptr_t)63);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode NeighbourListsDestroy(NeighbourLists *nl)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree2(nl->nb, nl->raw));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -499,7 +499,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(PetscFree6(sim->work.v, sim->work.rho, sim->work.p, sim->work.c, sim->work.m, sim->work.kind));
   PetscCall(PetscFree(sim->work.active));
   PetscCall(PetscFree2(sim->work.P, sim->work.V));
-  PetscCall(PetscFree2(sim->work.nb, sim->work.nb_raw));
+  PetscCall(NeighbourListsDestroy(&sim->work.lists));
   PetscCall(CellListDestroy(&sim->cl));
   PetscCall(HaloDestroy(&sim->halo));
   PetscCall(BoundaryDestroy(&sim->bnd));

@@ -71,9 +71,9 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
 // cell-ordered arrays of the RHS, owned ones with a fluid particle within a support
 // extrapolated (the others' pressure acts on no fluid), ghost ones from their owners.
 // own_group, own_x0: the owned particles' object and position at t = 0 (moving walls: their
-// offset turns with the motion at time t). nb, nb_real: the RHS's per-thread candidate lists,
-// room for nb_cap >= CellListMaxCandidates(cl) each (nb_real: dx, dy, dz, r2 blocks).
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], PetscInt nb[], PetscReal nb_real[], PetscInt nb_cap);
+// offset turns with the motion at time t). lists: the RHS's per-thread lists, with room for
+// CellListMaxCandidates(cl).
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *geo, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], const NeighbourLists *lists);
 // Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
 static inline bool BoundaryFitted(const Boundary *bnd, PetscInt i)
 {

@@ -6,6 +6,9 @@
 // particle sees its neighbours in the same order on any number of ranks.
 #include <cmath>
 #include "sph/domain.h"
+#ifdef _OPENMP
+  #include <omp.h>
+#endif
 
 typedef struct {
   PetscInt   split, reach; // sub-cells per DMDA cell along each axis; neighbour reach in sub-cells
@@ -82,4 +85,55 @@ static inline PetscInt CellListMaxCandidates(const CellList *cl)
   for (PetscInt c = 0; c < cl->ncell; c++) occ = PetscMax(occ, cl->start[c + 1] - cl->start[c]);
   const PetscInt side = 2 * cl->reach + 1;
   return side * side * side * occ;
+}
+
+// Whether a cell within the neighbour reach of local cell c is flagged (flag: one per local cell).
+static inline bool CellListAnyNear(const CellList *cl, const PetscBool flag[], PetscInt c)
+{
+  const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]), R = cl->reach;
+  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
+    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++)
+      for (PetscInt i = PetscMax(ci - R, 0); i <= PetscMin(ci + R, cl->n[0] - 1); i++)
+        if (flag[(k * cl->n[1] + j) * cl->n[0] + i]) return true;
+  return false;
+}
+
+// Flags each local cell that holds a particle (sorted position s) for which pred(s) holds.
+template <class Pred>
+static inline void CellListFlagCells(const CellList *cl, PetscBool flag[], Pred &&pred)
+{
+  for (PetscInt c = 0; c < cl->ncell; c++) {
+    flag[c] = PETSC_FALSE;
+    for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !flag[c]; s++) flag[c] = (PetscBool)pred(s);
+  }
+}
+
+// Per-thread lists for CellListNeighbours: room for cap neighbours each. The real arrays start
+// on 64-byte boundaries, so that the vectorised pair loop splits every list alike (no alignment
+// peeling that could differ between threads or runs): sums are the same on any number of
+// threads and ranks.
+typedef struct {
+  PetscInt   cap, threads;
+  PetscInt  *nb;   // per thread: the neighbours' sorted positions
+  PetscReal *real; // per thread: dx, dy, dz, r2 blocks of cap each (64-byte aligned, in raw)
+  PetscReal *raw;
+} NeighbourLists;
+
+// Room for cap per thread of omp_get_max_threads() (grows rarely: with the fullest cell).
+PetscErrorCode NeighbourListsReserve(NeighbourLists *nl, PetscInt cap);
+PetscErrorCode NeighbourListsDestroy(NeighbourLists *nl);
+
+// The calling thread's lists.
+static inline void NeighbourListsOfThread(const NeighbourLists *nl, PetscInt **nb, PetscReal **dx, PetscReal **dy, PetscReal **dz, PetscReal **r2)
+{
+  PetscInt tid = 0;
+#ifdef _OPENMP
+  tid = omp_get_thread_num();
+#endif
+  PetscReal *b = nl->real + 4 * tid * nl->cap;
+  *nb          = nl->nb + tid * nl->cap;
+  *dx          = b;
+  *dy          = b + nl->cap;
+  *dz          = b + 2 * nl->cap;
+  *r2          = b + 3 * nl->cap;
 }

@@ -107,6 +107,16 @@ static inline PairParticle PairParticleOf(PetscReal rho, PetscReal p, PetscReal 
   return {rho, p, c, m, p / (rho * rho), m / rho};
 }
 
+// Sorted position s of the RHS's arrays at density rho: rho, p and c by the EOS, P and V (m[s] given).
+static inline void PairParticleSetEOS(const Physics *ph, PetscInt s, PetscReal rho_s, const PetscReal m[], PetscReal rho[], PetscReal p[], PetscReal c[], PetscReal P[], PetscReal V[])
+{
+  rho[s] = rho_s;
+  PhysicsEOS(ph, rho_s, &p[s], &c[s]);
+  const PairParticle a = PairParticleOf(rho_s, p[s], c[s], m[s]);
+  P[s]                 = a.P;
+  V[s]                 = a.V;
+}
+
 // One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j; a and b: particles i
 // and j; fluid_pair: both are fluid (XSPH and density diffusion act between fluid particles
 // only). K: the kernel (ph->kernel.type); Series: as for PhysicsHydrostaticDensityDifference.

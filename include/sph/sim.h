@@ -18,10 +18,7 @@ typedef struct {
   PetscReal *P, *V;   // p/rho^2 and m/rho (PairParticle)
   PetscInt  *kind;
   PetscBool *active; // per local cell: holds a particle that is not a fixed wall
-  PetscInt   nb_cap, nb_threads; // neighbour lists: room per thread, threads
-  PetscInt  *nb;      // per thread: neighbours' sorted positions
-  PetscReal *nb_real; // per thread: dx, dy, dz, r2 of each (64-byte aligned, in nb_raw)
-  PetscReal *nb_raw;
+  NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
 } RhsWork;
 
 typedef struct {
