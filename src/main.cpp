@@ -49,7 +49,7 @@ int main(int argc, char **argv)
     return 0;
   }
   PetscCall(GeometryView(&sim.geo, PETSC_VIEWER_STDOUT_WORLD));
-  PetscCall(PhysicsView(&sim.ph, PETSC_VIEWER_STDOUT_WORLD));
+  PetscCall(PhysicsView(&sim.ph, sim.geo.dp, sim.geo.Hmax, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(BodyForceView(&sim.bf, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(InOutView(&sim.io, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(DomainView(&sim.dom, PETSC_VIEWER_STDOUT_WORLD));

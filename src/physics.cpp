@@ -59,8 +59,10 @@ PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer)
+PetscErrorCode PhysicsView(const Physics *ph, PetscReal dp, PetscReal Hmax, PetscViewer viewer)
 {
+  PetscReal stiff, q[3];
+
   PetscFunctionBeginUser;
   PetscCall(PetscViewerASCIIPrintf(viewer, "physics: rho0 %g kg/m^3, c0 %g m/s, gamma %g, B %g Pa, g (%g, %g, %g) m/s^2\n", (double)ph->rho0, (double)ph->c0, (double)ph->gamma, (double)ph->B, (double)ph->g[0], (double)ph->g[1], (double)ph->g[2]));
   PetscCall(PetscViewerASCIIPrintf(viewer, "         artificial viscosity alpha %g beta %g, XSPH eps %g, kernel %s h %g m\n", (double)ph->alpha, (double)ph->beta, (double)ph->eps_xsph, KernelTypes[ph->kernel.type], (double)ph->kernel.h));
@@ -68,5 +70,11 @@ PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer)
   if (ph->delta_sph != DELTA_SPH_NONE) PetscCall(PetscViewerASCIIPrintf(viewer, " delta %g", (double)ph->delta));
   if (ph->nu > 0) PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity nu %g m^2/s (viscous dt limit %g s)\n", (double)ph->nu, (double)PhysicsViscousTimeStep(ph)));
   else PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity off\n"));
+  // The seed's cubic spline at h = 1.2 dp fails this: water at rest then does not stay at rest.
+  PetscCall(KernelLatticeStiffness(&ph->kernel, dp, &stiff, q));
+  const PetscReal gmag = std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]);
+  const PetscReal rate = std::sqrt(2 * gmag * Hmax * dp * dp * dp * PetscMax(-stiff, 0.0)); // at p = rho0 |g| Hmax
+  if (stiff >= 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: stable under pressure at h = %.3g dp (least stiffness %.3g/dp^5)\n", (double)(ph->kernel.h / dp), (double)(stiff * std::pow(dp, 5))));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: UNSTABLE under pressure at h = %.3g dp (mode q = (%.2f, %.2f, %.2f) pi/dp, stiffness %.3g/dp^5, growth up to %.3g 1/s at rho0 |g| Hmax): water at rest will not stay at rest; docs/model.md, Lattice stability (-sph_kernel wendland -sph_hfac 1.4 is stable)\n", (double)(ph->kernel.h / dp), (double)q[0], (double)q[1], (double)q[2], (double)(stiff * std::pow(dp, 5)), (double)rate));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -2,7 +2,7 @@
 # test_kernel (every kernel) is registered in tests/CMakeLists.txt.
 
 # The pair physics summed over lattices: viscous Laplacian, delta-SPH in a hydrostatic column
-# and of a density bump (tests/test_physics_pair.cpp).
+# and of a density bump, the lattice's stability under pressure (tests/test_physics_pair.cpp).
 add_executable(test_physics_pair test_physics_pair.cpp)
 target_link_libraries(test_physics_pair PRIVATE sphcore)
 sph_mpi_test(physics_pair 1 $<TARGET_FILE:test_physics_pair>)

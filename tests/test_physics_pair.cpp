@@ -6,7 +6,10 @@
 //   2. delta-SPH in a hydrostatic column: Fourtakas et al. gives no diffusion, Molteni &
 //      Colagrossi does (at the free surface and the bottom, where the kernel is truncated);
 //   3. delta-SPH of a density bump: it diffuses (the peak falls at the rate delta h c0 lap rho,
-//      sum_i V_i rho_i drho_i < 0), conserves sum_i V_i drho_i, and acts only between fluids.
+//      sum_i V_i rho_i drho_i < 0), conserves sum_i V_i drho_i, and acts only between fluids;
+//   4. lattice stability under pressure (KernelLatticeStiffness): the pressure force of the
+//      pair physics on a displaced lattice is -(2 m p/rho^2) M(q) e, and the sign of the least
+//      stiffness for the seed's cubic spline at h = 1.2 dp (unstable) and Wendland at 1.4 dp.
 #include "sph/physics.h"
 #include <cstring>
 #include <vector>
@@ -327,12 +330,72 @@ static PetscErrorCode TestBump(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// Pressure acceleration of the site at 0 of a lattice displaced by delta e cos(q . x), all at
+// density rho and pressure p (no velocities): sum over the sites in reach as the RHS sums them.
+static void DisplacedLatticeAcc(const Physics *ph, PetscReal dp, const PetscReal q[3], const PetscReal e[3], PetscReal delta, PetscReal rho, PetscReal p, PetscReal acc[3])
+{
+  const PetscInt  R = (PetscInt)std::ceil(ph->kernel.support / dp) + 1;
+  const PetscReal m = rho * dp * dp * dp, dv[3] = {0, 0, 0};
+  PairSum         sum = {0, {0, 0, 0}, {0, 0, 0}, 0};
+  for (PetscInt i = -R; i <= R; i++)
+    for (PetscInt j = -R; j <= R; j++)
+      for (PetscInt l = -R; l <= R; l++) {
+        if (!i && !j && !l) continue;
+        const PetscReal xb[3] = {i * dp, j * dp, l * dp}, ub = delta * std::cos(q[0] * xb[0] + q[1] * xb[1] + q[2] * xb[2]);
+        PetscReal       dx[3];
+        for (PetscInt d = 0; d < 3; d++) dx[d] = delta * e[d] - (xb[d] + ub * e[d]);
+        const PetscReal r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+        if (r < ph->kernel.support) PairInteraction(ph, dx, r, dv, rho, rho, p, p, ph->c0, ph->c0, m, PETSC_TRUE, &sum);
+      }
+  for (PetscInt d = 0; d < 3; d++) acc[d] = sum.acc[d];
+}
+
+static PetscErrorCode TestLatticeStability(void)
+{
+  const PetscReal dp = 0.01, rho = 1000, p = 500, delta = 1e-6 * dp;
+  struct {
+    const char *kernel;
+    PetscReal   hdp;
+    PetscBool   stable;
+  } cases[] = {{"cubic", 1.2, PETSC_FALSE}, {"wendland", 1.2, PETSC_FALSE}, {"wendland", 1.4, PETSC_TRUE}, {"quintic", 1.3, PETSC_TRUE}};
+  // Modes: columns sliding along z past each other (the cubic spline's worst at 1.2 dp), and a
+  // general one with compression in it.
+  const PetscReal modes[2][2][3] = {{{PETSC_PI / dp, 0, 0}, {0, 0, 1}}, {{0.6 * PETSC_PI / dp, 0.3 * PETSC_PI / dp, 0.1 * PETSC_PI / dp}, {0.48, 0.6, 0.64}}};
+  char            msg[256];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "lattice stability under pressure p = %g Pa:\n", (double)p));
+  for (const auto &cs : cases) {
+    Physics   ph;
+    PetscReal stiff, qw[3];
+    PetscCall(SetUpPhysics(&ph, cs.kernel, cs.hdp * dp, "none", 0, -9.81, 20));
+    for (const auto &md : modes) {
+      PetscReal M[3][3], g[3], acc[3], err = 0, ref = 0;
+      PetscCall(KernelLatticeMatrix(&ph.kernel, dp, md[0], M, g));
+      DisplacedLatticeAcc(&ph, dp, md[0], md[1], delta, rho, p, acc);
+      const PetscReal K = 2 * rho * dp * dp * dp * p / (rho * rho);
+      for (PetscInt d = 0; d < 3; d++) {
+        const PetscReal pred = -K * (M[d][0] * md[1][0] + M[d][1] * md[1][1] + M[d][2] * md[1][2]) * delta;
+        err                  = PetscMax(err, std::fabs(acc[d] - pred));
+        ref                  = PetscMax(ref, std::fabs(pred));
+      }
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s h = %.1f dp, q = (%.1f, %.1f, %.1f) pi/dp: pair force on the displaced lattice against -(2 m p/rho^2) M e: rel. error %.1e", cs.kernel, (double)cs.hdp, (double)(md[0][0] * dp / PETSC_PI), (double)(md[0][1] * dp / PETSC_PI), (double)(md[0][2] * dp / PETSC_PI), (double)(err / ref)));
+      PetscCall(Report((PetscBool)(err < 1e-4 * ref), msg));
+    }
+    PetscCall(KernelLatticeStiffness(&ph.kernel, dp, &stiff, qw));
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s h = %.1f dp: least stiffness %+.3g/dp^5 at q = (%.2f, %.2f, %.2f) pi/dp: %s, expected %s", cs.kernel, (double)cs.hdp, (double)(stiff * std::pow(dp, 5)), (double)qw[0], (double)qw[1], (double)qw[2], stiff >= 0 ? "stable" : "unstable", cs.stable ? "stable" : "unstable"));
+    PetscCall(Report((PetscBool)((stiff >= 0) == (bool)cs.stable), msg));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(TestViscosity());
   PetscCall(TestHydrostatic());
   PetscCall(TestBump());
+  PetscCall(TestLatticeStability());
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", fails ? "FAILED" : "all pair-physics checks passed"));
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;

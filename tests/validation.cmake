@@ -31,22 +31,24 @@ sph_validation_run(validation_cube_run 2 validation_cube -options_file ${SPH_CAS
 sph_validation_check(validation_cube_inside validation_cube ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py validation_cube --box 0,0,0,0.12,0.12,inf --margin 0.0025)
 sph_validation_check(validation_cube_energy validation_cube ${SPH_VALIDATE} energy validation_cube --max-growth 0.01 --plot validation_cube/energy.png)
 
-# Still water at dp = H/10: settled pressure at five depths against rho0 g (H - z) (RMS within
-# 3 % of rho0 g H), rest (largest speed below 1e-3 sqrt(gH)), start-up oscillation period at mid
-# depth against 4H/c0 (within 15 %). Known misses at this size: speed and period.
+# Still water at dp = H/10, the case as written (Wendland C2 at h = 1.4 dp, mDBC walls, density
+# diffusion): settled pressure at five depths against rho0 g (H - z) (RMS within 3 % of
+# rho0 g H), rest (largest speed below 1e-3 sqrt(gH)), start-up oscillation period at mid depth
+# against 4H/c0 (within 15 %). The restart of this case (mdbc walls) is validation_probes_restart.
 sph_validation_run(validation_still_run 2 validation_still -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_output_interval 0 -sph_output_dir validation_still)
-sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} still-water validation_still --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still/still_water.png)
-# The same tank with density diffusion (Fourtakas et al.; delta = 0.1): the pressure noise, the
-# standard deviation of p - rho0 g (H - z) over the fluid particles in the snapshot at t = 1 s,
-# must be at least 3 times lower than without (issue 8).
-sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
-sph_validation_check(validation_still_noise "validation_still;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
-# The walled tank with mDBC walls (-sph_boundary mdbc, boundary.h) and density diffusion
-# (fourtakas): the start-up period and the settled pressure are asserted; the rest criterion is
-# a known miss (as with DBC walls). Without density diffusion the mdbc tank goes unstable near
-# the floor at t = 0.9 s (docs/validation.md).
-sph_validation_run(validation_still_mdbc_run 2 validation_still_mdbc -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_boundary mdbc -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_mdbc)
-sph_validation_check(validation_still_mdbc_check validation_still_mdbc ${SPH_VALIDATE} still-water validation_still_mdbc --depth 0.1 --settle 0.8 --report-only speed --plot validation_still_mdbc/still_water.png)
+sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} still-water validation_still --depth 0.1 --settle 0.8 --plot validation_still/still_water.png)
+# The same tank with the seed's scheme: cubic spline at h = 1.2 dp, whose particle lattice is
+# unstable under pressure (physics_pair), DBC walls, no density diffusion. The columns of
+# particles next to the walls start sliding past each other and the water never comes to rest;
+# the side walls soften the column: rest and period are known misses, printed, not asserted.
+set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc)
+sph_validation_run(validation_still_seed_run 2 validation_still_seed -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph none -sph_output_interval 0 -sph_output_dir validation_still_seed)
+sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VALIDATE} still-water validation_still_seed --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still_seed/still_water.png)
+# The seed's scheme with density diffusion (Fourtakas et al.; delta = 0.1): the pressure noise,
+# the standard deviation of p - rho0 g (H - z) over the fluid particles in the snapshot at
+# t = 1 s, must be at least 3 times lower than without (issue 8).
+sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
+sph_validation_check(validation_still_noise "validation_still_seed;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still_seed validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
 # The column without side walls (periodic along x and y): the start-up period against 4H/c0
 # (within 15 %; the walled tank above misses it), and, with density diffusion, which damps the
 # start-up oscillation, the rest criterion too. Without it the oscillation persists: speed is a miss.

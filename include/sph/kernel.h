@@ -18,6 +18,20 @@ typedef struct {
 
 PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h);
 
+// Linear stability of the cubic particle lattice of spacing dp under a uniform pressure p > 0,
+// with density by continuity (docs/model.md, "Lattice stability"). Displacing the particles by
+// e cos(q . x) changes the pressure force on each by -(2 m p / rho^2) M(q) e, with
+//   M(q) = sum_b (1 - cos(q . x_b)) grad grad W(x_b)   over the lattice sites x_b in reach;
+// the compressional part of a mode, along g(q) = sum_b sin(q . x_b) grad W(x_b), is held by the
+// speed of sound, the rest only by M. *stiffness: the least eigenvalue of M on the plane
+// normal to g (all of M where g = 0), over q in the Brillouin zone [1/m^5]; negative means that
+// some mode grows, at the rate sqrt(2 (p / rho) dp^3 |stiffness|) [1/s]; q[3]: where, in units
+// of pi/dp. E.g. the cubic spline at h = 1.2 dp is unstable (columns sliding past each other,
+// q = (1, 0, 0)), Wendland C2 at h = 1.4 dp is not.
+PetscErrorCode KernelLatticeStiffness(const Kernel *k, PetscReal dp, PetscReal *stiffness, PetscReal q[3]);
+// M(q) [1/m^5] and g(q) [1/m^4] above at one wave vector q [1/m].
+PetscErrorCode KernelLatticeMatrix(const Kernel *k, PetscReal dp, const PetscReal q[3], PetscReal M[3][3], PetscReal g[3]);
+
 // W(r), q = r/h:
 //   cubic (Monaghan & Lattanzio 1985), q < 2:  sigma (1 - 3/2 q^2 + 3/4 q^3) for q < 1, sigma/4 (2 - q)^3 for 1 <= q < 2
 //   Wendland C2 (Wendland 1995), q < 2:        sigma (1 - q/2)^4 (2q + 1)

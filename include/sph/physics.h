@@ -34,7 +34,9 @@ typedef struct {
 // Reads -sph_kernel, -sph_rho0, -sph_c0, -sph_gamma, -sph_gravity, -sph_alpha, -sph_beta,
 // -sph_xsph, -sph_delta_sph, -sph_delta, -sph_nu. c0 defaults to 10 sqrt(|g| Hmax) (Hmax: the tallest fluid column) when not given.
 PetscErrorCode PhysicsSetFromOptions(Physics *ph, PetscReal h, PetscReal Hmax);
-PetscErrorCode PhysicsView(const Physics *ph, PetscViewer viewer);
+// The parameters, and whether the particle lattice of spacing dp is stable under the pressure
+// (KernelLatticeStiffness; the growth rate at the hydrostatic pressure of the depth Hmax).
+PetscErrorCode PhysicsView(const Physics *ph, PetscReal dp, PetscReal Hmax, PetscViewer viewer);
 
 // (rho/rho0)^gamma; gamma = 7 (water, the default) by multiplications, as pow() would cost
 // as much as a particle's whole neighbour loop.
