@@ -265,13 +265,13 @@ def cmd_still_water(a, rep):
                   f"start-up oscillation at z = {z[k]:g} m, t <= {tt[-1]:.3g} s: period {T:.4g} s (damped-sine fit, decay rate {lam:.3g} 1/s, "
                   f"residual {fit_rms / scale * 100:.2f} % of rho0 g H), 4H/c0 = {T0:.4g} s, ratio {T / T0:.3f} (within {a.period_tol * 100:g} %)")
         if len(ext) >= 3:
-            te = [e[0] for e in ext]
-            rep.info(f"  (mean spacing of its {len(te)} maxima and minima: period {2 * (te[-1] - te[0]) / (len(te) - 1):.4g} s)")
+            tx = [e[0] for e in ext]
+            rep.info(f"  (mean spacing of its {len(tx)} maxima and minima: period {2 * (tx[-1] - tx[0]) / (len(tx) - 1):.4g} s)")
     else:
         rep.check("period", False, f"start-up oscillation at z = {z[k]:g} m: no oscillation found in t <= {a.periods * T0:.3g} s")
     if a.plot:
         plt = pyplot()
-        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.6, 4.0), gridspec_kw={"width_ratios": [1, 1.6]})
+        fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(14.0, 4.0), gridspec_kw={"width_ratios": [1, 1.6, 1.4]})
         zz = np.linspace(0, H, 50)
         ax1.plot(rho0 * g * (H - zz), zz, "k-", label=r"$\rho_0 g (H - z)$")
         ax1.plot(mean_p, z, "o", mfc="none", label=f"gauges, t ≥ {settle:g} s")
@@ -290,6 +290,14 @@ def cmd_still_water(a, rep):
         ax2.set_title(f"start-up oscillation: period {T:.3g} s, 4H/c0 = {T0:.3g} s")
         ax2.grid(alpha=0.3, axis="y")
         ax2.legend(fontsize=8)
+        moving = vmax > 0  # t = 0: at rest exactly
+        ax3.semilogy(te[moving], vmax[moving] / vref, "r-", lw=1, label="largest fluid speed")
+        ax3.axhline(a.max_speed, color="k", ls="--", lw=1, label=f"criterion {a.max_speed:g} " + r"$\sqrt{gH}$")
+        ax3.set_xlabel("t [s]")
+        ax3.set_ylabel(r"speed / $\sqrt{gH}$")
+        ax3.set_title(f"rest: {vmax[-1] / vref:.2e} " + r"$\sqrt{gH}$" + f" at t = {te[-1]:g} s")
+        ax3.grid(alpha=0.3)
+        ax3.legend(fontsize=8)
         save(fig, a.plot)
 
 
