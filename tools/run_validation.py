@@ -37,11 +37,13 @@ CASES = {
     },
     "still": {
         "ci": (["-options_file", f"{C}/still_water.opts", "-sph_dp", "0.01", "-sph_output_interval", "0"],
-               ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8", "--report-only", "speed,period"]),
+               ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8"]),
         "full": (["-options_file", f"{C}/still_water.opts", "-sph_output_interval", "0"],
-                 ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8", "--report-only", "speed,period"]),
-        # A wide tank (0.4 x 0.4 m) for the period: the side walls' share of the fluid is small.
-        "wide": (["-options_file", f"{C}/still_water.opts", "-sph_dp", "0.01", "-tank_box", "0,0,0,0.4,0.4,0.12", "-water_box", "0,0,0,0.4,0.4,0.1",
+                 ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8"]),
+        # The seed's scheme (cubic spline h = 1.2 dp, DBC walls, no density diffusion), in a wide
+        # tank (0.4 x 0.4 m) for the period: the side walls' share of the fluid is small.
+        "wide": (["-options_file", f"{C}/still_water.opts", "-sph_dp", "0.01", "-sph_kernel", "cubic", "-sph_hfac", "1.2", "-sph_boundary", "dbc",
+                  "-sph_delta_sph", "none", "-tank_box", "0,0,0,0.4,0.4,0.12", "-water_box", "0,0,0,0.4,0.4,0.1",
                   "-sph_gauge_pressure", "0.2,0.2,0.02,0.2,0.2,0.035,0.2,0.2,0.05,0.2,0.2,0.065,0.2,0.2,0.08", "-sph_gauge_height", "0.2,0.2",
                   "-ts_max_time", "0.3", "-sph_output_interval", "0"],
                  ["still-water", "{d}", "--depth", "0.1", "--settle", "0.25", "--report-only", "speed,period,pressure"]),
