@@ -83,7 +83,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscInt  threads = 0;
   PetscBool threads_set;
   PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
-  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp", NULL, sim->hfac, &sim->hfac, NULL));
+  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp (sph prints whether the particle lattice is stable under pressure at this h/dp: e.g. wendland at 1.4 is, cubic at 1.2 is not)", NULL, sim->hfac, &sim->hfac, NULL));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number of the time step", NULL, sim->cfl, &sim->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_dt", "Fixed time step [s] (0: CFL-limited)", NULL, sim->dt_fixed, &sim->dt_fixed, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
