@@ -42,7 +42,7 @@ def start_xvfb(width, height):
     rfd, wfd = os.pipe()
     proc = subprocess.Popen(
         [xvfb, "-displayfd", str(wfd), "-screen", "0", f"{max(width, 1280)}x{max(height, 1024)}x24",
-         "-nolisten", "tcp"],
+         "-nolisten", "tcp", "-noreset"],  # no server reset when a client leaves: a client connecting then fails
         pass_fds=(wfd,), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL, preexec_fn=_die_with_parent)
     os.close(wfd)
