@@ -31,7 +31,7 @@ PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h)
 }
 
 // d^2 W / dr^2 = d/dr (r F) = F + r F', F' by a central difference: the kernels are C2, so
-// the difference is accurate to O(e^2) also at their knots.
+// it is continuous; the error is O(e^2), O(e) at a knot where the third derivative jumps.
 static PetscReal KernelW2(const Kernel *k, PetscReal r)
 {
   const PetscReal e = 1e-4 * k->h;
