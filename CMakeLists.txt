@@ -28,8 +28,11 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(sphcore PUBLIC OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(sphcore PUBLIC -Wall -Wextra -Wno-unused-parameter)
-# The pair loop is an OpenMP simd loop: sqrt() without errno has no branch, so it vectorises.
-target_compile_options(sphcore PUBLIC -fno-math-errno)
+# The pair loop is an OpenMP simd loop: sqrt() without errno has no branch, so it vectorises;
+# without trapping math its selects (kernel pieces, the Fourtakas term's quotient) may be
+# computed in every lane, which AVX2 needs (AVX-512 masks them instead). Nothing in sph relies
+# on floating-point traps.
+target_compile_options(sphcore PUBLIC -fno-math-errno -fno-trapping-math)
 if(NOT OpenMP_CXX_FOUND)
   target_compile_options(sphcore PUBLIC -fopenmp-simd)
 endif()

@@ -117,7 +117,7 @@ static PetscReal Solve4(PetscReal A[4][4], PetscReal b[4], PetscReal y[4])
 
 static inline bool IsFluidSide(PetscInt kind) { return kind == KIND_FLUID || kind == KIND_INLET || kind == KIND_OUTLET; }
 
-BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b)
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b)
 {
   const Kernel   *k     = &ph->kernel;
   const PetscReal xg[3] = {xb[0] + off[0], xb[1] + off[1], xb[2] + off[2]};
@@ -184,8 +184,8 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const Geometry *g
     PetscReal        off[3];
     if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
     BoundaryOffsetAt(&geo->obj[own_group[i]].motion, &own_x0[3 * i], off0, t, off);
-    PetscInt  *nb;
-    PetscReal *dx, *dy, *dz, *r2, rb;
+    NeighbourIndex *nb;
+    PetscReal      *dx, *dy, *dz, *r2, rb;
     NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);
     const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, nb, dx, dy, dz, r2, &rb);
     nfit[fit]++;

@@ -7,10 +7,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscFunctionBeginUser;
   if (n > w->cap) { // grows rarely (the cell list grows with it)
     PetscCall(PetscFree6(w->v, w->rho, w->p, w->c, w->m, w->kind));
-    PetscCall(PetscFree2(w->P, w->V));
+    PetscCall(PetscFree3(w->P, w->V, w->flows));
     w->cap = (PetscInt)(1.2 * n) + 16;
     PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->p, w->cap, &w->c, w->cap, &w->m, w->cap, &w->kind));
-    PetscCall(PetscMalloc2(w->cap, &w->P, w->cap, &w->V));
+    PetscCall(PetscMalloc3(w->cap, &w->P, w->cap, &w->V, w->cap, &w->flows));
   }
   if (!w->active) PetscCall(PetscMalloc1(ncell, &w->active));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -43,7 +43,7 @@ PetscErrorCode SimApplyMotion(Sim *sim, PetscReal t)
 }
 
 // Keeps the neighbours that are not fixed walls, in order.
-static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
+static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   PetscInt m = 0;
   for (PetscInt q = 0; q < n; q++) {
@@ -60,14 +60,14 @@ static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, PetscInt nb[
 // Adds neighbour q of sorted position s to the sums. A function of its own so that its arrays
 // are scalarised after inlining (an OpenMP simd loop cannot vectorise arrays declared in its body).
 template <KernelType K, bool Series>
-static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt q, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu)
+static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt q, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu)
 {
-  const ptrdiff_t t     = nb[q]; // a 64-bit index: the gathers need no conversions
+  const NeighbourIndex t = nb[q];
   const PetscReal dx[3] = {bx[q], by[q], bz[q]};
   const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
   const PairParticle a = {w->rho[s], w->p[s], w->c[s], w->m[s], w->P[s], w->V[s]}, b = {w->rho[t], w->p[t], w->c[t], w->m[t], w->P[t], w->V[t]};
   PairSum            one = {0, {0, 0, 0}, {0, 0, 0}, 0};
-  PairInteractionOf<K, Series>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & ((w->kind[t] == KIND_FLUID) | (w->kind[t] == KIND_OUTLET))), &one);
+  PairInteractionOf<K, Series>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & (w->flows[t] != 0.0)), &one);
   drho += one.drho;
   a0 += one.acc[0];
   a1 += one.acc[1];
@@ -81,7 +81,7 @@ static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool
 // The sum of PairInteraction over the n neighbours of sorted position s, in SIMD lanes. Out of
 // line (one call per particle), so that tools/vec_report can check that it is vectorised.
 template <KernelType K, bool Series>
-__attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+__attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
   PetscReal drho = 0, a0 = 0, a1 = 0, a2 = 0, x0 = 0, x1 = 0, x2 = 0, mu = 0;
 #pragma omp simd reduction(+ : drho, a0, a1, a2, x0, x1, x2) reduction(max : mu)
@@ -90,7 +90,7 @@ __attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsW
 }
 
 // NeighbourSum with the kernel and the series test fixed at compile time.
-static inline void NeighbourSumOf(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const PetscInt nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+static inline void NeighbourSumOf(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
   const bool series = w->p[s] >= ph->p_series;
   switch (ph->kernel.type) {
@@ -139,6 +139,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
     PairParticleSetEOS(ph, s, ui[6], w->m, w->rho, w->p, w->c, w->P, w->V);
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
+    w->flows[s]         = w->kind[s] == KIND_FLUID || w->kind[s] == KIND_OUTLET;
   }
   // A fixed wall particle with no moving particle in reach has nothing to compute.
   CellListFlagCells(cl, w->active, [&](PetscInt s) { return w->kind[s] != KIND_WALL; });
@@ -150,8 +151,8 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
   // contributions (a gather: no atomics, and the same order on any number of ranks).
 #pragma omp parallel for schedule(dynamic, 16) reduction(max : amax, cmax, mumax) reduction(+ : npairs)
   for (PetscInt c = 0; c < cl->ncell; c++) {
-    PetscInt  *nb;
-    PetscReal *bx, *by, *bz, *br2;
+    NeighbourIndex *nb;
+    PetscReal      *bx, *by, *bz, *br2;
     NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
     const bool near_active = CellListAnyNear(cl, w->active, c);
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++) {

@@ -498,7 +498,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(PetscFree4(sim->perm, sim->keys, sim->pwork, sim->iwork));
   PetscCall(PetscFree6(sim->work.v, sim->work.rho, sim->work.p, sim->work.c, sim->work.m, sim->work.kind));
   PetscCall(PetscFree(sim->work.active));
-  PetscCall(PetscFree2(sim->work.P, sim->work.V));
+  PetscCall(PetscFree3(sim->work.P, sim->work.V, sim->work.flows));
   PetscCall(NeighbourListsDestroy(&sim->work.lists));
   PetscCall(CellListDestroy(&sim->cl));
   PetscCall(HaloDestroy(&sim->halo));

@@ -32,8 +32,9 @@ struct Cloud {
 
 // Sorted arrays and candidate lists for BoundaryExtrapolate.
 struct Sorted {
-  std::vector<PetscReal> rho, m, dx, dy, dz, r2;
-  std::vector<PetscInt>  kind, nb;
+  std::vector<PetscReal>      rho, m, dx, dy, dz, r2;
+  std::vector<PetscInt>       kind;
+  std::vector<NeighbourIndex> nb;
 };
 
 // The cloud binned; its rho, m and kind in the cell list's order, room for the candidates.

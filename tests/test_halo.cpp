@@ -81,7 +81,7 @@ int main(int argc, char **argv)
   PetscCall(CellListCreate(&dom, layers, split, &cl));
   PetscCall(CellListBuild(&cl, &dom, n, u.data(), gown.data(), halo.n, halo.state, halo.gid, STATE_DOF));
   const PetscInt         cap = CellListMaxCandidates(&cl);
-  std::vector<PetscInt>  nb(cap);
+  std::vector<NeighbourIndex> nb(cap);
   std::vector<PetscReal> dx(cap), dy(cap), dz(cap), r2(cap);
   for (PetscInt c = 0; c < cl.ncell; c++)
     for (PetscInt s = cl.start[c]; s < cl.start[c + 1]; s++) {

@@ -63,7 +63,7 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt n
 // The extrapolated density at wall point xb with ghost node xb + off, from the particles of
 // cell list cl (sorted order: rho, m, kind; fluid, inlet and outlet ones count). nb, dx, dy,
 // dz, r2: room for CellListMaxCandidates(cl) each.
-BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b);
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b);
 // The ghost-node offset at time t of the wall particle at x0 at t = 0 with offset off0 then,
 // under motion mo: turned with a rotation, unchanged by a translation.
 void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3]);

@@ -43,11 +43,16 @@ static inline PetscInt CellListCellOf(const CellList *cl, const Domain *dom, con
   return (c[2] * cl->n[1] + c[1]) * cl->n[0] + c[0];
 }
 
+// A neighbour's sorted position in the lists below: 64-bit, so that the pair loop's gathers of
+// doubles have indices of their own width (with 32-bit indices GCC does not vectorise the loop
+// for AVX2, only where AVX-512 masks the mixed widths).
+typedef ptrdiff_t NeighbourIndex;
+
 // The particles near point x (in local cell `cell`): every sorted position t != skip within
 // sqrt(r2max), cell by cell in a fixed order, written to nb[] with dx = x - x_t in dx[], dy[],
 // dz[] and r2 = |dx|^2 in r2[]; returns their number. The arrays need room for the candidates,
 // CellListMaxCandidates. Compacted lists let the pair loop run over neighbours only, in SIMD.
-static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal x[3], PetscInt skip, PetscInt cell, PetscReal r2max, PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
+static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal x[3], PetscInt skip, PetscInt cell, PetscReal r2max, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   const PetscInt  ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal xi = x[0], yi = x[1], zi = x[2];
@@ -72,7 +77,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
 }
 
 // The neighbours of sorted position s (in local cell `cell`), as CellListNeighboursOf.
-static inline PetscInt CellListNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, PetscInt nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
+static inline PetscInt CellListNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   return CellListNeighboursOf(cl, &cl->xs[3 * s], s, cell, r2max, nb, dx, dy, dz, r2);
 }
@@ -114,7 +119,7 @@ static inline void CellListFlagCells(const CellList *cl, PetscBool flag[], Pred 
 // threads and ranks.
 typedef struct {
   PetscInt   cap, threads;
-  PetscInt  *nb;   // per thread: the neighbours' sorted positions
+  NeighbourIndex *nb; // per thread: the neighbours' sorted positions
   PetscReal *real; // per thread: dx, dy, dz, r2 blocks of cap each (64-byte aligned, in raw)
   PetscReal *raw;
 } NeighbourLists;
@@ -124,7 +129,7 @@ PetscErrorCode NeighbourListsReserve(NeighbourLists *nl, PetscInt cap);
 PetscErrorCode NeighbourListsDestroy(NeighbourLists *nl);
 
 // The calling thread's lists.
-static inline void NeighbourListsOfThread(const NeighbourLists *nl, PetscInt **nb, PetscReal **dx, PetscReal **dy, PetscReal **dz, PetscReal **r2)
+static inline void NeighbourListsOfThread(const NeighbourLists *nl, NeighbourIndex **nb, PetscReal **dx, PetscReal **dy, PetscReal **dz, PetscReal **r2)
 {
   PetscInt tid = 0;
 #ifdef _OPENMP

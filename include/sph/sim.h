@@ -16,6 +16,8 @@ typedef struct {
   PetscInt   cap;
   PetscReal *v, *rho, *p, *c, *m;
   PetscReal *P, *V;   // p/rho^2 and m/rho (PairParticle)
+  PetscReal *flows;   // 1 for fluid and outlet particles, 0 for the rest: a double, so that the
+                      // pair loop gathers it as it gathers the rest (AVX2 emulated gathers take one width)
   PetscInt  *kind;
   PetscBool *active; // per local cell: holds a particle that is not a fixed wall
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
