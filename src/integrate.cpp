@@ -139,7 +139,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
     w->m[s]             = i < nown ? sim->own_m[i] : halo->m[i - nown];
     PairParticleSetEOS(ph, s, ui[6], w->m, w->rho, w->p, w->c, w->P, w->V);
     w->kind[s]          = i < nown ? sim->own_kind[i] : halo->kind[i - nown];
-    w->flows[s]         = w->kind[s] == KIND_FLUID || w->kind[s] == KIND_OUTLET;
+    w->flows[s]         = w->kind[s] == KIND_FLUID || w->kind[s] == KIND_OUTLET; // an outlet's buffer flows on as fluid
   }
   // A fixed wall particle with no moving particle in reach has nothing to compute.
   CellListFlagCells(cl, w->active, [&](PetscInt s) { return w->kind[s] != KIND_WALL; });
@@ -161,7 +161,7 @@ PetscErrorCode SimComputeRHS(Sim *sim, PetscReal t, Vec U, Vec F)
       PetscReal     *fi    = &f[STATE_DOF * i];
       const PetscInt kindi = w->kind[s];
       PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0};
-      const bool     fluid = kindi == KIND_FLUID || kindi == KIND_OUTLET; // an outlet's buffer flows on as fluid
+      const bool     fluid = w->flows[s] != 0.0;
       if (kindi != KIND_INLET && (kindi != KIND_WALL || near_active)) { // an inlet's buffer follows its law alone
         PetscInt n = CellListNeighbours(cl, s, c, ph->kernel.support2, nb, bx, by, bz, br2);
         if (kindi == KIND_WALL) n = DropWalls(w->kind, n, nb, bx, by, bz, br2); // fixed walls: no relative motion

@@ -40,11 +40,14 @@ foreach(np 1 2 3 4)
 endforeach()
 sph_mpi_test(parallel_yslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 sph_mpi_test(parallel_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_dir parallel_boxes_np4 -da_processors_x 2 -da_processors_y 1 -da_processors_z 2)
+# The still-water tank of cases/still_water.opts narrowed to a slab 0.04 m wide (gauges on its
+# mid-vertical): the mdbc slab test below and the seed-scheme runs of validation.cmake.
+set(SPH_STILL_SLAB -tank_box 0,0,0,0.1,0.04,0.12 -water_box 0,0,0,0.1,0.04,0.1 -sph_gauge_pressure 0.05,0.02,0.02,0.05,0.02,0.035,0.05,0.02,0.05,0.05,0.02,0.065,0.05,0.02,0.08 -sph_gauge_height 0.05,0.02)
 # mDBC (-sph_boundary mdbc): the walled still-water tank in 3 slabs along y, whose borders lie
 # within 3 dp of the side walls: a ghost node's fluid is then beyond a one-support halo (with
 # that halo this test fails); with the mdbc halo of 3 supports the run equals the 1-rank run.
 sph_mpi_test(parallel_mdbc_yslabs_np3 3 $<TARGET_FILE:test_parallel> -options_file ${PROJECT_SOURCE_DIR}/cases/still_water.opts -sph_dp 0.01 -ts_max_steps 100 -test_speed 2 -sph_output_interval 0 -sph_probe_interval 0
-  -sph_boundary mdbc -tank_box 0,0,0,0.1,0.04,0.12 -water_box 0,0,0,0.1,0.04,0.1 -sph_gauge_pressure 0.05,0.02,0.02,0.05,0.02,0.035,0.05,0.02,0.05,0.05,0.02,0.065,0.05,0.02,0.08 -sph_gauge_height 0.05,0.02 -test_dir parallel_mdbc_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
+  -sph_boundary mdbc ${SPH_STILL_SLAB} -test_dir parallel_mdbc_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 # OpenMP: 2 threads on 1 rank equal 1 thread bitwise (each particle sums its own pairs).
 sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
 # The default thread count: one per rank on several ranks unless OMP_NUM_THREADS or -sph_threads

@@ -42,7 +42,7 @@ sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} sti
 # particles next to the walls start sliding past each other and the water never comes to rest;
 # the side walls soften the column: rest and period are known misses, printed, not asserted. In
 # the slab 0.04 m wide that these numbers were first measured in (docs/validation.md).
-set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc -tank_box 0,0,0,0.1,0.04,0.12 -water_box 0,0,0,0.1,0.04,0.1 -sph_gauge_pressure 0.05,0.02,0.02,0.05,0.02,0.035,0.05,0.02,0.05,0.05,0.02,0.065,0.05,0.02,0.08 -sph_gauge_height 0.05,0.02)
+set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc ${SPH_STILL_SLAB})
 sph_validation_run(validation_still_seed_run 2 validation_still_seed -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph none -sph_output_interval 0 -sph_output_dir validation_still_seed)
 sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VALIDATE} still-water validation_still_seed --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still_seed/still_water.png)
 # The seed's scheme with density diffusion (Fourtakas et al.; delta = 0.1): the pressure noise,
