@@ -10,7 +10,7 @@ PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(bnd, sizeof(*bnd)));
-  bnd->type     = BOUNDARY_DBC;
+  bnd->type     = BOUNDARY_MDBC;
   bnd->fallback = MDBC_FALLBACK_DBC;
   PetscOptionsBegin(comm, NULL, "Boundary options", NULL);
   PetscCall(PetscOptionsEnum("-sph_boundary", "Wall density: dbc (continuity equation, Crespo et al. 2007) or mdbc (extrapolated from the fluid at the wall particles' mirror images, English et al. 2022)", NULL, BoundaryTypes, (PetscEnum)bnd->type, (PetscEnum *)&bnd->type, NULL));

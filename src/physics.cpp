@@ -21,18 +21,32 @@ void PhysicsDefaults(Physics *ph)
   ph->delta_sph   = DELTA_SPH_FOURTAKAS;
   ph->delta       = 0.1;
   ph->nu          = 0.0;
-  ph->kernel.type = KERNEL_CUBIC;
+  ph->kernel.type = KERNEL_WENDLAND;
+}
+
+// Whether the run uses the Verlet scheme (-ts_type sphverlet), whose three-level update amplifies
+// density diffusion (docs/model.md, "Time integration"): it takes delta = 0.1 at most.
+static PetscErrorCode PhysicsVerletRun(PetscBool *verlet)
+{
+  char      type[64] = "";
+  PetscBool set;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-ts_type", type, sizeof(type), &set));
+  PetscCall(PetscStrcmp(type, "sphverlet", verlet));
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
 {
   PetscInt  ng = 3;
-  PetscBool set;
+  PetscBool set, verlet;
 
   PetscFunctionBeginUser;
   PhysicsDefaults(ph);
+  PetscCall(PhysicsVerletRun(&verlet));
   PetscOptionsBegin(comm, NULL, "Physics options", NULL);
-  PetscCall(PetscOptionsEnum("-sph_kernel", "Smoothing kernel: cubic spline or Wendland C2 (support 2h), quintic spline (support 3h; use it with -sph_hfac 1) (default cubic)", NULL, KernelTypes, (PetscEnum)ph->kernel.type, (PetscEnum *)&ph->kernel.type, NULL));
+  PetscCall(PetscOptionsEnum("-sph_kernel", "Smoothing kernel: Wendland C2 or cubic spline (support 2h), quintic spline (support 3h; use it with -sph_hfac 1)", NULL, KernelTypes, (PetscEnum)ph->kernel.type, (PetscEnum *)&ph->kernel.type, NULL));
   PetscCall(PetscOptionsReal("-sph_rho0", "Reference density [kg/m^3]", NULL, ph->rho0, &ph->rho0, NULL));
   PetscCall(PetscOptionsReal("-sph_c0", "Reference speed of sound [m/s] (default: 10 sqrt(|g| Hmax))", NULL, ph->c0, &ph->c0, &set));
   PetscCall(PetscOptionsReal("-sph_gamma", "Exponent of the Tait equation of state", NULL, ph->gamma, &ph->gamma, NULL));
@@ -45,7 +59,7 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (Monaghan)", NULL, ph->beta, &ph->beta, NULL));
   PetscCall(PetscOptionsReal("-sph_xsph", "XSPH coefficient epsilon (0 disables)", NULL, ph->eps_xsph, &ph->eps_xsph, NULL));
   PetscCall(PetscOptionsEnum("-sph_delta_sph", "Density diffusion between fluid particles: none, molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019: only the non-hydrostatic part of the density differences) (default fourtakas)", NULL, DeltaSPHTypes, (PetscEnum)ph->delta_sph, (PetscEnum *)&ph->delta_sph, NULL));
-  PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion coefficient delta, dimensionless (default 0.1; with -sph_delta_sph molteni or fourtakas)", NULL, ph->delta, &ph->delta, NULL));
+  PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion coefficient delta, dimensionless (with -sph_delta_sph molteni or fourtakas; at most 0.1 with -ts_type sphverlet)", NULL, ph->delta, &ph->delta, NULL));
   PetscCall(PetscOptionsReal("-sph_nu", "Kinematic viscosity nu [m^2/s] of the laminar viscous term (Lo & Shao 2002), besides -sph_alpha (default 0: off; water 1e-6)", NULL, ph->nu, &ph->nu, NULL));
   PetscOptionsEnd();
   PetscCheck(ph->rho0 > 0, comm, SPH_ERR_INPUT, "-sph_rho0 %g must be positive", (double)ph->rho0);
@@ -56,6 +70,7 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
   PetscCheck(ph->shift_R >= 0, comm, SPH_ERR_INPUT, "-sph_shifting_clump %g must not be negative", (double)ph->shift_R);
   PetscCheck(ph->riemann_eta > 0, comm, SPH_ERR_INPUT, "-sph_riemann_eta %g must be positive", (double)ph->riemann_eta);
   PetscCheck(ph->delta >= 0, comm, SPH_ERR_INPUT, "-sph_delta %g must not be negative", (double)ph->delta);
+  PetscCheck(!verlet || ph->delta_sph == DELTA_SPH_NONE || ph->delta <= PHYSICS_VERLET_DELTA_MAX, comm, SPH_ERR_INPUT, "-sph_delta %g with -ts_type sphverlet: the Verlet scheme's three-level update makes density diffusion above delta = %g unstable", (double)ph->delta, (double)PHYSICS_VERLET_DELTA_MAX);
   PetscCheck(ph->nu >= 0, comm, SPH_ERR_INPUT, "-sph_nu %g must not be negative", (double)ph->nu);
   PetscCheck(!set || ph->c0 > 0, comm, SPH_ERR_INPUT, "speed of sound c0 = %g must be positive (-sph_c0)", (double)ph->c0);
   PetscFunctionReturn(PETSC_SUCCESS);

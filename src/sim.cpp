@@ -82,10 +82,10 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscBool threads_set;
 
   PetscFunctionBeginUser;
-  sim->hfac       = 1.2;
+  sim->hfac       = 1.4;
   sim->cell_split = 1;
   PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
-  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp (sph prints whether the particle lattice is stable under pressure at this h/dp: e.g. wendland at 1.4 is, cubic at 1.2 is not)", NULL, sim->hfac, &sim->hfac, NULL));
+  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp (sph prints whether the particle lattice is stable under pressure at this h/dp: Wendland C2 at 1.4 is, the cubic spline at 1.2 is not)", NULL, sim->hfac, &sim->hfac, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
   PetscCall(PetscOptionsInt("-sph_threads", "OpenMP threads per rank for the pair loop (default: OMP_NUM_THREADS, else all cores on 1 rank and 1 per rank on several)", NULL, threads, &threads, &threads_set));
   PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = kernel support + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));

@@ -81,22 +81,26 @@ set_tests_properties(dambreak_verlet_front PROPERTIES FIXTURES_REQUIRED dambreak
 add_executable(test_freefall test_freefall.cpp)
 target_link_libraries(test_freefall PRIVATE sphcore)
 set(FREEFALL -sph_delta_sph none -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.1,0.04,0.04,0.14 -sph_dp 0.005 -sph_domain -0.05,-0.05,-0.05,0.1,0.1,0.25
-    -ts_max_time 0.1 -sph_output_interval 0 -sph_output_dir freefall_output -test_dt 1e-4)
-sph_mpi_test(freefall_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type euler -test_order 1)
-sph_mpi_test(freefall_rk2a 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type 2a -test_exact)
-sph_mpi_test(freefall_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 0.5 -test_exact)
-sph_mpi_test(freefall_midpoint_theta 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
+    -ts_max_time 0.1 -sph_output_interval 0 -test_dt 1e-4)
+# sph_freefall_test(NAME RANKS ARGS...): each in its own output folder (the tests run in parallel).
+function(sph_freefall_test name np)
+  sph_mpi_test(${name} ${np} $<TARGET_FILE:test_freefall> ${FREEFALL} ${ARGN} -sph_output_dir ${name})
+endfunction()
+sph_freefall_test(freefall_euler 1 -ts_type euler -test_order 1)
+sph_freefall_test(freefall_rk2a 2 -ts_type rk -ts_rk_type 2a -test_exact)
+sph_freefall_test(freefall_heun_theta 1 -ts_type rk -ts_rk_type theta -sph_rk_theta 0.5 -test_exact)
+sph_freefall_test(freefall_midpoint_theta 2 -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
 # The Verlet scheme (one RHS evaluation per step) is exact for constant acceleration; on a
 # linear central gravity it is second order, and first order with a first-order step at every step.
-sph_mpi_test(freefall_verlet 2 $<TARGET_FILE:test_freefall> ${FREEFALL} -ts_type sphverlet -test_exact)
+sph_freefall_test(freefall_verlet 2 -ts_type sphverlet -test_exact)
 set(HARMONIC -sph_central_gravity 4 -sph_central_point 0.02,0.02,0.12 -sph_central_rmin 1)
-sph_mpi_test(freefall_harmonic_verlet 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1000000 -test_order 2)
-sph_mpi_test(freefall_harmonic_verlet_steps1 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1 -test_order 1)
-sph_mpi_test(freefall_harmonic_heun_theta 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${HARMONIC} -ts_type rk -ts_rk_type theta -test_order 2)
+sph_freefall_test(freefall_harmonic_verlet 1 ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1000000 -test_order 2)
+sph_freefall_test(freefall_harmonic_verlet_steps1 1 ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1 -test_order 1)
+sph_freefall_test(freefall_harmonic_heun_theta 1 ${HARMONIC} -ts_type rk -ts_rk_type theta -test_order 2)
 # A damping zone along -z whose full rate covers the cube: a linear drag, first and second order.
 set(DAMPING -sph_damping_zone 0,0,0.2,0,0,0.15 -sph_damping_rate 20)
-sph_mpi_test(freefall_damping_euler 1 $<TARGET_FILE:test_freefall> ${FREEFALL} ${DAMPING} -ts_type euler -test_order 1)
-sph_mpi_test(freefall_damping_heun_theta 3 $<TARGET_FILE:test_freefall> ${FREEFALL} ${DAMPING} -ts_type rk -ts_rk_type theta -test_order 2)
+sph_freefall_test(freefall_damping_euler 1 ${DAMPING} -ts_type euler -test_order 1)
+sph_freefall_test(freefall_damping_heun_theta 3 ${DAMPING} -ts_type rk -ts_rk_type theta -test_order 2)
 
 # A particle leaving the domain is reported, then removed or (-sph_outside error) stops the run.
 set(FALLOUT -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1

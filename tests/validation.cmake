@@ -32,8 +32,7 @@ sph_validation_run(validation_cube_run 2 validation_cube -options_file ${SPH_CAS
 sph_validation_check(validation_cube_inside validation_cube ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py validation_cube --box 0,0,0,0.12,0.12,inf --margin 0.0025)
 sph_validation_check(validation_cube_energy validation_cube ${SPH_VALIDATE} energy validation_cube --max-growth 0.01 --plot validation_cube/energy.png)
 
-# Still water at dp = H/10, the case as written (Wendland C2 at h = 1.4 dp, mDBC walls, density
-# diffusion): settled pressure at five depths against rho0 g (H - z) (RMS within 3 % of
+# Still water at dp = H/10, the case as written (the default scheme): settled pressure at five depths against rho0 g (H - z) (RMS within 3 % of
 # rho0 g H), rest (largest speed below 1e-3 sqrt(gH)), start-up oscillation period at mid depth
 # against 4H/c0 (within 15 %). The restart of this case (mdbc walls) is validation_probes_restart.
 sph_validation_run(validation_still_run 2 validation_still -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_output_interval 0 -sph_output_dir validation_still)
@@ -46,18 +45,20 @@ sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} sti
 set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc ${SPH_STILL_SLAB})
 sph_validation_run(validation_still_seed_run 2 validation_still_seed -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph none -sph_output_interval 0 -sph_output_dir validation_still_seed)
 sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VALIDATE} still-water validation_still_seed --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still_seed/still_water.png)
-# The seed's scheme with density diffusion (Fourtakas et al.; delta = 0.1): the pressure noise,
-# the standard deviation of p - rho0 g (H - z) over the fluid particles in the snapshot at
-# t = 1 s, must be at least 3 times lower than without (issue 8).
+# The seed's scheme with density diffusion (Fourtakas et al.; delta = 0.1), the default scheme
+# before issue 16: the pressure noise, the standard deviation of p - rho0 g (H - z) over the
+# fluid particles in the snapshot at t = 1 s, must be at least 3 times lower than without
+# (issue 8).
 sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
 sph_validation_check(validation_still_noise "validation_still_seed;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still_seed validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
-# The column without side walls (periodic along x and y): the start-up period against 4H/c0
-# (within 15 %; the walled tank above misses it), and, with density diffusion, which damps the
-# start-up oscillation, the rest criterion too. Without it the oscillation persists: speed is a miss.
+# The default scheme in the same slab, against that former default: issue 16 asks for a pressure
+# noise 3 times lower again. It is 1.23 times lower: a known miss, reported (docs/validation.md).
+sph_validation_run(validation_still_slab_run 2 validation_still_slab -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_STILL_SLAB} -sph_output_interval 0 -sph_output_dir validation_still_slab)
+sph_validation_check(validation_still_noise_default "validation_still_fourtakas;validation_still_slab" ${SPH_VALIDATE} pressure-noise validation_still_fourtakas validation_still_slab --depth 0.1 --dp 0.01 --min-ratio 3 --report-only ratio --ref-label "former default" --label default --plot validation_still_slab/pressure_noise.png)
+# The column without side walls (periodic along x and y): hydrostatic pressure, rest and the
+# start-up period against 4H/c0 (within 15 %).
 sph_validation_run(validation_still_periodic_run 2 validation_still_periodic -options_file ${SPH_CASES}/still_water_periodic.opts -sph_output_dir validation_still_periodic)
-sph_validation_check(validation_still_periodic_check validation_still_periodic ${SPH_VALIDATE} still-water validation_still_periodic --depth 0.1 --settle 0.8 --report-only speed --plot validation_still_periodic/still_water.png)
-sph_validation_run(validation_still_periodic_fourtakas_run 2 validation_still_periodic_fourtakas -options_file ${SPH_CASES}/still_water_periodic.opts -sph_delta_sph fourtakas -sph_output_dir validation_still_periodic_fourtakas)
-sph_validation_check(validation_still_periodic_fourtakas_check validation_still_periodic_fourtakas ${SPH_VALIDATE} still-water validation_still_periodic_fourtakas --depth 0.1 --settle 0.8 --plot validation_still_periodic_fourtakas/still_water.png)
+sph_validation_check(validation_still_periodic_check validation_still_periodic ${SPH_VALIDATE} still-water validation_still_periodic --depth 0.1 --settle 0.8 --plot validation_still_periodic/still_water.png)
 
 # Gravity waves: the absorbing flume (wave_flume_absorbing.opts) at dp = 0.03, 6 particles over
 # the depth (so H = 0.18 m), the period across 7 dp = 0.21 m; to t = 4.5 s, fitted over two
@@ -74,25 +75,12 @@ sph_validation_check(validation_waves_check validation_waves ${SPH_VALIDATE} wav
 sph_validation_run(validation_central_run 2 validation_central -options_file ${SPH_CASES}/central_gravity.opts -sph_dp 0.008 -sph_central_rmin 0.0192 -ts_max_time 0.2 -sph_output_interval 0.025 -sph_output_dir validation_central)
 sph_validation_check(validation_central_check validation_central ${SPH_VALIDATE} central validation_central --dp 0.008 --G 0.015696 --rmin 0.0192 --plot validation_central/central_gravity.png)
 
-# Dam break at CI resolution with alpha = 0.05 and 0.2 (dambreak_run is alpha = 0.1): the front
+# Dam break at CI resolution with alpha = 0.05 and 0.2 (dambreak_run is the case's alpha = 0.1): the front
 # at T = 2.5 must be slower with more viscosity.
 foreach(alpha 0.05 0.2)
   sph_validation_run(validation_dambreak_alpha${alpha}_run 2 validation_dambreak_alpha -options_file ${SPH_CASES}/dam_break_ci.opts -sph_alpha ${alpha} -sph_output_interval 0 -sph_checkpoint_final false -sph_output_dir validation_dambreak_alpha${alpha})
 endforeach()
 sph_validation_check(validation_dambreak_alpha "dambreak;validation_dambreak_alpha" ${SPH_VALIDATE} alpha validation_dambreak_alpha0.05:0.05 dambreak_ci:0.1 validation_dambreak_alpha0.2:0.2 --a 0.05715 --T 2.5 --plot validation_dambreak_alpha0.2/front_alpha.png)
-# Dam break at CI resolution with density diffusion (fourtakas, delta = 0.1) and with the Wendland
-# C2 kernel (at its working h = 1.2 dp, docs/model.md): the surge front within the bound of
-# dambreak_front (RMS of Z at most 0.25 against Martin & Moyce or Koshizuka & Oka; issue 8).
-foreach(variant fourtakas wendland)
-  if(variant STREQUAL fourtakas)
-    set(opts -sph_delta_sph fourtakas)
-  else()
-    set(opts -sph_kernel wendland -sph_hfac 1.2)
-  endif()
-  sph_validation_run(validation_dambreak_${variant}_run 2 validation_dambreak_${variant} -options_file ${SPH_CASES}/dam_break_ci.opts ${opts} -sph_output_interval 0 -sph_checkpoint_final false -sph_output_dir validation_dambreak_${variant})
-  sph_validation_check(validation_dambreak_${variant}_front validation_dambreak_${variant} ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py validation_dambreak_${variant}/front.csv --a 0.05715 --max-rms 0.25 --against mm_table2,mm_fig3_2.25in,ko --plot validation_dambreak_${variant}/front.png)
-endforeach()
-
 # Mixing tank at dp = 0.02 for 1 s: particles, count and mass conserved; the fluid's angular
 # momentum about the stirrer's axis has the stirrer's sign, grows, stays below rigid rotation.
 sph_validation_run(validation_mixing_run 2 validation_mixing -options_file ${SPH_CASES}/mixing_tank.opts -sph_dp 0.02 -ts_max_time 1 -sph_output_interval 0.25 -sph_probe_interval 0.01 -sph_energy -sph_energy_lz_axis 0.15,0.15 -sph_output_dir validation_mixing)

@@ -49,7 +49,7 @@ CASES = {
                   "-ts_max_time", "0.3", "-sph_output_interval", "0"],
                  ["still-water", "{d}", "--depth", "0.1", "--settle", "0.25", "--report-only", "speed,period,pressure"]),
         # No side walls: the column periodic along x and y (still_water_periodic.opts, dp = H/10).
-        "periodic": (["-options_file", f"{C}/still_water_periodic.opts"], ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8", "--report-only", "speed"]),
+        "periodic": (["-options_file", f"{C}/still_water_periodic.opts"], ["still-water", "{d}", "--depth", "0.1", "--settle", "0.8"]),
     },
     "central": {
         "ci": (["-options_file", f"{C}/central_gravity.opts", "-sph_dp", "0.008", "-sph_central_rmin", "0.0192", "-ts_max_time", "0.2"],

@@ -40,6 +40,10 @@ typedef struct {
   Kernel       kernel;
 } Physics;
 
+// The largest density diffusion coefficient that the Verlet scheme (-ts_type sphverlet) keeps
+// stable (docs/model.md, "Time integration").
+#define PHYSICS_VERLET_DELTA_MAX 0.1
+
 // The defaults of the parameters (the derived ones are PhysicsSetUp's): a test sets what it
 // needs and calls PhysicsSetUp.
 void PhysicsDefaults(Physics *ph);
