@@ -360,7 +360,6 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
   };
   std::vector<Site> mine;
   PetscInt64        gid = 0;
-  const PetscReal   m   = ph->rho0 * geo->dp * geo->dp * geo->dp;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
@@ -386,7 +385,7 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     GeometryGhostOffset(geo, s.group, dom->periodic, s.x, &pf.ghost[3 * i]);
     pf.p[i]     = HydrostaticPressure(geo, ph, s.group, s.x);
     pf.rho[i]   = PhysicsDensity(ph, pf.p[i]);
-    pf.m[i]     = m;
+    pf.m[i]     = PhysicsParticleMass(ph, pf.rho[i], geo->dp);
     pf.kind[i]  = o->kind;
     pf.group[i] = s.group;
     pf.gid[i]   = s.gid;

@@ -240,7 +240,7 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
     // Hydrostatic below the buffer's top, as a fluid object is below its own.
     f.p[i]     = PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2]));
     f.rho[i]   = PhysicsDensity(ph, f.p[i]);
-    f.m[i]     = ph->rho0 * geo->dp * geo->dp * geo->dp;
+    f.m[i]     = PhysicsParticleMass(ph, f.rho[i], geo->dp);
     f.kind[i]  = KIND_INLET;
     f.group[i] = io->group0 + mine[s].k;
     f.gid[i]   = mine[s].gid;

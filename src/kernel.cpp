@@ -30,6 +30,19 @@ PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscReal KernelLatticeGradientMoment(const Kernel *k, PetscReal dp)
+{
+  const PetscInt n = (PetscInt)std::ceil(k->support / dp);
+  PetscReal      M = 0;
+  for (PetscInt i = -n; i <= n; i++)
+    for (PetscInt j = -n; j <= n; j++)
+      for (PetscInt l = -n; l <= n; l++) {
+        const PetscReal r2 = dp * dp * (PetscReal)(i * i + j * j + l * l);
+        if (r2 > 0 && r2 < k->support2) M -= KernelF(k, std::sqrt(r2)) * r2;
+      }
+  return M * dp * dp * dp / 3;
+}
+
 // d^2 W / dr^2 = d/dr (r F) = F + r F', F' by a central difference: the kernels are C2, so
 // it is continuous; the error is O(e^2), O(e) at a knot where the third derivative jumps.
 static PetscReal KernelW2(const Kernel *k, PetscReal r)

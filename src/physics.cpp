@@ -3,6 +3,8 @@
 
 const char *const DeltaSPHTypes[]    = {"none", "molteni", "fourtakas", "DeltaSPHType", "DELTA_SPH_", NULL};
 const char *const DissipationTypes[] = {"monaghan", "riemann", "DissipationType", "DISSIPATION_", NULL};
+const char *const KernelGradientTypes[] = {"exact", "lattice", "KernelGradientType", "KERNEL_GRADIENT_", NULL};
+const char *const ParticleMassTypes[]   = {"rho0", "density", "ParticleMassType", "PARTICLE_MASS_", NULL};
 
 void PhysicsDefaults(Physics *ph)
 {
@@ -22,6 +24,8 @@ void PhysicsDefaults(Physics *ph)
   ph->delta       = 0.1;
   ph->nu          = 0.0;
   ph->kernel.type = KERNEL_WENDLAND;
+  ph->kernel_gradient = KERNEL_GRADIENT_LATTICE;
+  ph->particle_mass   = PARTICLE_MASS_DENSITY;
 }
 
 // Whether the run uses the Verlet scheme (-ts_type sphverlet), whose three-level update amplifies
@@ -47,6 +51,8 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
   PetscCall(PhysicsVerletRun(&verlet));
   PetscOptionsBegin(comm, NULL, "Physics options", NULL);
   PetscCall(PetscOptionsEnum("-sph_kernel", "Smoothing kernel: Wendland C2 or cubic spline (support 2h), quintic spline (support 3h; use it with -sph_hfac 1)", NULL, KernelTypes, (PetscEnum)ph->kernel.type, (PetscEnum *)&ph->kernel.type, NULL));
+  PetscCall(PetscOptionsEnum("-sph_kernel_gradient", "Kernel gradient: lattice (scaled by 1/M so that the SPH gradient of a linear field is exact on the initial particle lattice, docs/model.md [19]) or exact (the kernel's own)", NULL, KernelGradientTypes, (PetscEnum)ph->kernel_gradient, (PetscEnum *)&ph->kernel_gradient, NULL));
+  PetscCall(PetscOptionsEnum("-sph_particle_mass", "Particle mass: density (the particle's initial, hydrostatic density times dp^3, so that the initial lattice is in balance, [20]) or rho0 (rho0 dp^3)", NULL, ParticleMassTypes, (PetscEnum)ph->particle_mass, (PetscEnum *)&ph->particle_mass, NULL));
   PetscCall(PetscOptionsReal("-sph_rho0", "Reference density [kg/m^3]", NULL, ph->rho0, &ph->rho0, NULL));
   PetscCall(PetscOptionsReal("-sph_c0", "Reference speed of sound [m/s] (default: 10 sqrt(|g| Hmax))", NULL, ph->c0, &ph->c0, &set));
   PetscCall(PetscOptionsReal("-sph_gamma", "Exponent of the Tait equation of state", NULL, ph->gamma, &ph->gamma, NULL));
@@ -85,6 +91,8 @@ PetscErrorCode PhysicsSetUp(MPI_Comm comm, Physics *ph, PetscReal h, PetscReal d
   ph->B    = ph->rho0 * ph->c0 * ph->c0 / ph->gamma;
   ph->eta2 = 0.01 * h * h;
   PetscCall(KernelSetUp(&ph->kernel, ph->kernel.type, h));
+  ph->gradient_moment = ph->kernel_gradient == KERNEL_GRADIENT_LATTICE ? KernelLatticeGradientMoment(&ph->kernel, dp) : 1.0;
+  ph->kernel.cF /= ph->gradient_moment;
   ph->shift_w0inv = 1.0 / KernelW(&ph->kernel, dp);
   ph->delta_coef = ph->delta_sph == DELTA_SPH_NONE ? 0.0 : 2.0 * ph->delta * h * ph->c0;
   ph->nu4        = 4.0 * ph->nu;
@@ -109,6 +117,9 @@ PetscErrorCode PhysicsView(const Physics *ph, PetscReal dp, PetscReal Hmax, Pets
   if (ph->delta_sph != DELTA_SPH_NONE) PetscCall(PetscViewerASCIIPrintf(viewer, " delta %g", (double)ph->delta));
   if (ph->nu > 0) PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity nu %g m^2/s (viscous dt limit %g s)\n", (double)ph->nu, (double)PhysicsViscousTimeStep(ph)));
   else PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity off\n"));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "         kernel gradient %s", KernelGradientTypes[ph->kernel_gradient]));
+  if (ph->kernel_gradient == KERNEL_GRADIENT_LATTICE) PetscCall(PetscViewerASCIIPrintf(viewer, " (x 1/M, M = %.6g)", (double)ph->gradient_moment));
+  PetscCall(PetscViewerASCIIPrintf(viewer, ", particle mass %s\n", ph->particle_mass == PARTICLE_MASS_DENSITY ? "initial density x dp^3" : "rho0 dp^3"));
   if (ph->shift_coef > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         particle shifting A %g, R %g\n", (double)ph->shift_coef, (double)ph->shift_R));
   PetscCall(KernelLatticeStiffness(&ph->kernel, dp, &stiff, q));
   const PetscReal gmag = std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]);

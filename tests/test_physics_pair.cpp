@@ -25,7 +25,7 @@ static PetscErrorCode Report(PetscBool ok, const char *what)
 }
 
 // The physics built directly: the defaults, the test's parameters, the set-up.
-static PetscErrorCode SetUpPhysics(Physics *ph, const char *kernel, PetscReal h, const char *delta_sph, PetscReal nu, PetscReal gz, PetscReal c0)
+static PetscErrorCode SetUpPhysics(Physics *ph, const char *kernel, PetscReal h, PetscReal dp, const char *delta_sph, PetscReal nu, PetscReal gz, PetscReal c0)
 {
   PetscBool found_k, found_d;
 
@@ -38,7 +38,7 @@ static PetscErrorCode SetUpPhysics(Physics *ph, const char *kernel, PetscReal h,
   ph->c0    = c0;
   ph->alpha = 0; // the artificial viscosity would add to the viscous force
   ph->g[2]  = gz;
-  PetscCall(PhysicsSetUp(PETSC_COMM_SELF, ph, h, h, 1.0));
+  PetscCall(PhysicsSetUp(PETSC_COMM_SELF, ph, h, dp, 1.0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -123,7 +123,7 @@ static PetscErrorCode TestViscosity(void)
     for (PetscReal hdp : hdps) {
       Physics ph;
       Lattice L;
-      PetscCall(SetUpPhysics(&ph, kernels[ik], hdp * dp, "none", nu, -9.81, 10.0));
+      PetscCall(SetUpPhysics(&ph, kernels[ik], hdp * dp, dp, "none", nu, -9.81, 10.0));
       const PetscInt  R = (PetscInt)std::ceil(ph.kernel.support / dp) + 1, n[3] = {2 * R + 1, 2 * R + 1, 2 * R + 1};
       const PetscReal o[3] = {0.1 - R * dp, 0.2 - R * dp, 0.3 - R * dp}; // the centre site at (0.1, 0.2, 0.3) m
       LatticeCreate(&L, n, dp, o);
@@ -163,7 +163,7 @@ static PetscErrorCode TestViscosity(void)
     const PetscReal dx[3] = {0.004, -0.007, 0.003}, dxm[3] = {-dx[0], -dx[1], -dx[2]}, dv[3] = {0.1, 0.3, -0.2}, dvm[3] = {-dv[0], -dv[1], -dv[2]};
     const PetscReal rho_i = 1003, rho_j = 995, m_i = 1.1e-3, m_j = 0.9e-3, r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
     PairSum         si = PairSum{}, sj = si;
-    PetscCall(SetUpPhysics(&ph, "cubic", 0.012, "none", nu, -9.81, 10.0));
+    PetscCall(SetUpPhysics(&ph, "cubic", 0.012, 0.01, "none", nu, -9.81, 10.0));
     PairInteraction(&ph, dx, r, dv, rho_i, rho_j, 0, 0, 10, 10, m_j, PETSC_TRUE, &si);
     PairInteraction(&ph, dxm, r, dvm, rho_j, rho_i, 0, 0, 10, 10, m_i, PETSC_TRUE, &sj);
     PetscReal err = 0, mag = 0;
@@ -195,8 +195,8 @@ static PetscErrorCode TestHydrostatic(void)
     Physics   phm, phf;
     Lattice   L;
     PetscReal maxm = 0, maxm_in = 0, maxf = 0, maxlit = 0;
-    PetscCall(SetUpPhysics(&phm, kernels[ik], work[ik] * dp, "molteni", 0, -g, c0));
-    PetscCall(SetUpPhysics(&phf, kernels[ik], work[ik] * dp, "fourtakas", 0, -g, c0));
+    PetscCall(SetUpPhysics(&phm, kernels[ik], work[ik] * dp, dp, "molteni", 0, -g, c0));
+    PetscCall(SetUpPhysics(&phf, kernels[ik], work[ik] * dp, dp, "fourtakas", 0, -g, c0));
     LatticeCreate(&L, n, dp, o);
     LatticeSetDensity(&L, &phm, [&](const PetscReal *x) { return PhysicsDensity(&phm, phm.rho0 * g * (H - x[2])); });
     const PetscInt  R     = (PetscInt)std::ceil(phm.kernel.support / dp);
@@ -241,7 +241,7 @@ static PetscErrorCode BumpRates(const char *kernel, const char *type, PetscReal 
   const PetscReal o[3] = {-bump_half * bump_dp, -bump_half * bump_dp, -bump_half * bump_dp}, ztop = (bump_half + 0.5) * bump_dp;
 
   PetscFunctionBeginUser;
-  PetscCall(SetUpPhysics(ph, kernel, hdp * bump_dp, type, 0, gz, bump_c0));
+  PetscCall(SetUpPhysics(ph, kernel, hdp * bump_dp, bump_dp, type, 0, gz, bump_c0));
   LatticeCreate(L, n, bump_dp, o);
   auto hydro = [&](const PetscReal *x) { return PhysicsDensity(ph, -ph->rho0 * gz * (ztop - x[2])); };
   LatticeSetDensity(L, ph, [&](const PetscReal *x) { return hydro(x) + ph->rho0 * bump_A * std::exp(-(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / (2 * bump_s * bump_s)); });
@@ -358,7 +358,7 @@ static PetscErrorCode TestLatticeStability(void)
   for (const auto &cs : cases) {
     Physics   ph;
     PetscReal stiff, qw[3];
-    PetscCall(SetUpPhysics(&ph, cs.kernel, cs.hdp * dp, "none", 0, -9.81, 20));
+    PetscCall(SetUpPhysics(&ph, cs.kernel, cs.hdp * dp, dp, "none", 0, -9.81, 20));
     for (const auto &md : modes) {
       PetscReal M[3][3], g[3], acc[3], err = 0, ref = 0;
       PetscCall(KernelLatticeMatrix(&ph.kernel, dp, md[0], M, g));

@@ -13,8 +13,9 @@ At t = 0 (theory: water at rest in hydrostatic equilibrium):
   - every pressure gauge reads rho0 g (H - z) within 1 % of rho0 g H (the particles' densities
     are hydrostatic; the gauge interpolates them);
   - every height gauge reads H within dp/10;
-  - energy.csv: kinetic energy 0, fluid mass = count rho0 dp^3, potential energy M g z_com,
-    centre of mass at the water box's centre z = H/2.
+  - energy.csv: kinetic energy 0, fluid mass M = sum over the layers of their count times
+    rho(depth) dp^3 (the hydrostatic density [13] of docs/model.md, mass [20]), potential energy
+    M g z_com, centre of mass that of the layers' masses (a little below H/2).
 Restart: the run to --steps steps, and the same run stopped at half of them, checkpointed and
 restarted, give identical CSVs (the rows the first part wrote after its checkpoint are
 replaced, none duplicated).
@@ -32,6 +33,8 @@ ap.add_argument("--depth", type=float, default=0.1, help="water depth H [m]")
 ap.add_argument("--dp", type=float, default=0.01, help="particle spacing [m]")
 ap.add_argument("--rho0", type=float, default=1000.0)
 ap.add_argument("--g", type=float, default=9.81)
+ap.add_argument("--c0", type=float, help="speed of sound [m/s] (default 10 sqrt(g H), sph's)")
+ap.add_argument("--gamma", type=float, default=7.0)
 argv = sys.argv[1:]
 if "--" not in argv:
     ap.error("give the command after --")
@@ -79,11 +82,19 @@ for n, h in zip(names[2:], r[0][2:]):
     check(abs(h - H) <= 0.1 * a.dp, f"{n}: surface at {h:.6f} m, H = {H:g} m, difference {(h - H) / a.dp:+.4f} dp (at most 0.1 dp)")
 names, r = rows(os.path.join(straight, "energy.csv"))
 e = dict(zip(names, r[0]))
-M = e["fluid_particles"] * rho0 * a.dp**3
+# The layers z = (k + 1/2) dp, k = 0 .. H/dp - 1, equally populated, density [13], mass [20].
+nz = round(H / a.dp)
+per_layer = e["fluid_particles"] / nz
+c0 = a.c0 or 10 * (g * H) ** 0.5
+B = rho0 * c0**2 / a.gamma
+z = [(k + 0.5) * a.dp for k in range(nz)]
+m = [per_layer * rho0 * (1 + rho0 * g * (H - zk) / B) ** (1 / a.gamma) * a.dp**3 for zk in z]
+M, zc = sum(m), sum(mk * zk for mk, zk in zip(m, z)) / sum(m)
 check(e["kinetic"] == 0, f"kinetic energy {e['kinetic']:g} J (at rest: 0)")
-check(abs(e["fluid_mass"] - M) <= 1e-12 * M, f"fluid mass {e['fluid_mass']:.12g} kg, {int(e['fluid_particles'])} rho0 dp^3 = {M:.12g} kg")
+# (the CSV holds 10 significant digits)
+check(abs(e["fluid_mass"] - M) <= 1e-9 * M, f"fluid mass {e['fluid_mass']:.12g} kg, the layers' hydrostatic masses {M:.12g} kg ({int(e['fluid_particles'])} rho0 dp^3 = {e['fluid_particles'] * rho0 * a.dp**3:.12g} kg)")
 check(abs(e["potential"] - M * g * e["com_z"]) <= 1e-9 * abs(e["potential"]), f"potential energy {e['potential']:.10g} J, M g z_com = {M * g * e['com_z']:.10g} J")
-check(abs(e["com_z"] - 0.5 * H) <= 1e-12, f"centre of mass z = {e['com_z']:.12g} m, H/2 = {0.5 * H:g} m")
+check(abs(e["com_z"] - zc) <= 1e-9 * H, f"centre of mass z = {e['com_z']:.12g} m, the layers' {zc:.12g} m (H/2 = {0.5 * H:g} m)")
 
 print(f"test_probes: {a.steps} steps straight against {a.steps // 2} + {a.steps - a.steps // 2} with a restart")
 for f in FILES:

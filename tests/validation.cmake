@@ -38,11 +38,12 @@ sph_validation_check(validation_cube_energy validation_cube ${SPH_VALIDATE} ener
 sph_validation_run(validation_still_run 2 validation_still -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_output_interval 0 -sph_output_dir validation_still)
 sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} still-water validation_still --depth 0.1 --settle 0.8 --plot validation_still/still_water.png)
 # The same tank with the seed's scheme: cubic spline at h = 1.2 dp, whose particle lattice is
-# unstable under pressure (physics_pair), DBC walls, no density diffusion. The columns of
+# unstable under pressure (physics_pair), DBC walls, no density diffusion, the kernel's own
+# gradient and masses rho0 dp^3. The columns of
 # particles next to the walls start sliding past each other and the water never comes to rest;
 # the side walls soften the column: rest and period are known misses, printed, not asserted. In
 # the slab 0.04 m wide that these numbers were first measured in (docs/validation.md).
-set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc ${SPH_STILL_SLAB})
+set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc -sph_kernel_gradient exact -sph_particle_mass rho0 ${SPH_STILL_SLAB})
 sph_validation_run(validation_still_seed_run 2 validation_still_seed -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph none -sph_output_interval 0 -sph_output_dir validation_still_seed)
 sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VALIDATE} still-water validation_still_seed --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still_seed/still_water.png)
 # The seed's scheme with density diffusion (Fourtakas et al.; delta = 0.1), the default scheme
@@ -52,9 +53,9 @@ sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VAL
 sph_validation_run(validation_still_fourtakas_run 2 validation_still_fourtakas -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph fourtakas -sph_output_interval 0 -sph_output_dir validation_still_fourtakas)
 sph_validation_check(validation_still_noise "validation_still_seed;validation_still_fourtakas" ${SPH_VALIDATE} pressure-noise validation_still_seed validation_still_fourtakas --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "no diffusion" --label fourtakas --plot validation_still_fourtakas/pressure_noise.png)
 # The default scheme in the same slab, against that former default: issue 16 asks for a pressure
-# noise 3 times lower again. It is 1.23 times lower: a known miss, reported (docs/validation.md).
+# noise 3 times lower again (the normalised kernel gradient [19] and the masses [20] do it).
 sph_validation_run(validation_still_slab_run 2 validation_still_slab -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_STILL_SLAB} -sph_output_interval 0 -sph_output_dir validation_still_slab)
-sph_validation_check(validation_still_noise_default "validation_still_fourtakas;validation_still_slab" ${SPH_VALIDATE} pressure-noise validation_still_fourtakas validation_still_slab --depth 0.1 --dp 0.01 --min-ratio 3 --report-only ratio --ref-label "former default" --label default --plot validation_still_slab/pressure_noise.png)
+sph_validation_check(validation_still_noise_default "validation_still_fourtakas;validation_still_slab" ${SPH_VALIDATE} pressure-noise validation_still_fourtakas validation_still_slab --depth 0.1 --dp 0.01 --min-ratio 3 --ref-label "former default" --label default --plot validation_still_slab/pressure_noise.png)
 # The column without side walls (periodic along x and y): hydrostatic pressure, rest and the
 # start-up period against 4H/c0 (within 15 %).
 sph_validation_run(validation_still_periodic_run 2 validation_still_periodic -options_file ${SPH_CASES}/still_water_periodic.opts -sph_output_dir validation_still_periodic)

@@ -714,11 +714,25 @@ def mean_force(d, name, settle):
     return np.array([column(names, data, c)[late].mean() for c in ("fx", "fy", "fz")])
 
 
+def tait_column_side_force(rho0, g, H, W, c0, gamma, n=20001):
+    """W times the integral over the depth of the pressure of a Tait column at rest (dp/ds = rho g,
+    rho = rho0 (1 + p/B)^(1/gamma), B = rho0 c0^2/gamma): p(s) = B ((1 + (1 - 1/gamma) rho0 g s/B)^(gamma/(gamma-1)) - 1)."""
+    B = rho0 * c0**2 / gamma
+    s = np.linspace(0.0, H, n)
+    p = B * ((1 + (1 - 1 / gamma) * rho0 * g * s / B) ** (gamma / (gamma - 1)) - 1)
+    return W * float(np.sum(0.5 * (p[1:] + p[:-1]) * np.diff(s)))
+
+
 def cmd_hydrostatic_force(a, rep):
     rho0, g, H, L, W = a.rho0, a.g, a.depth, a.length, a.width
-    side, weight = rho0 * g * H**2 * W / 2, rho0 * g * H * L * W
+    c0 = a.c0 or 10 * math.sqrt(g * H)
+    side0 = rho0 * g * H**2 * W / 2
+    side = tait_column_side_force(rho0, g, H, W, c0, a.gamma)
+    t0, s0 = snapshots(a.dir, ("mass", "kind"))[0]
+    weight = g * float(s0["mass"][s0["kind"] == 0].sum())
     F = {n: mean_force(a.dir, n, a.settle) for n in a.sides + a.feet + [a.floor]}
-    rep.info(f"rho0 g H^2 W / 2 = {side:.5g} N (a side wall), rho0 g H L W = {weight:.5g} N (the floor); means over t >= {a.settle:g} s")
+    rep.info(f"side wall: rho0 g H^2 W / 2 = {side0:.5g} N, with the Tait column's compression (c0 {c0:.4g} m/s, gamma {a.gamma:g}) {side:.5g} N; "
+             f"the floor: the fluid's weight g sum m = {weight:.5g} N (rho0 g H L W = {rho0 * g * H * L * W:.5g} N); means over t >= {a.settle:g} s")
     for wall, foot in zip(a.sides, a.feet):
         fx = F[wall][0] + F[foot][0]
         rep.info(f"{wall}: fx {F[wall][0]:+.5g} N, its foot {foot}: fx {F[foot][0]:+.5g} N")
@@ -957,6 +971,8 @@ def main(argv):
     sp.add_argument("--length", type=float, required=True, help="length L of the floor between the side walls [m]")
     sp.add_argument("--width", type=float, required=True, help="width W across (the period) [m]")
     sp.add_argument("--settle", type=float, default=0.3, help="the forces are averaged from this time on [s] (default 0.3)")
+    sp.add_argument("--c0", type=float, help="speed of sound of the run [m/s] (default 10 sqrt(g H), sph's)")
+    sp.add_argument("--gamma", type=float, default=7.0, help="Tait exponent of the run (default 7)")
     sp.add_argument("--sides", default="left,right", type=lambda v: v.split(","), help="the side walls' objects (default left,right)")
     sp.add_argument("--feet", default="left_foot,right_foot", type=lambda v: v.split(","), help="the corner objects below the floor's face beside each side wall (default left_foot,right_foot)")
     sp.add_argument("--floor", default="floor", help="the floor's object (default floor)")

@@ -18,6 +18,11 @@ typedef struct {
 
 PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h);
 
+// M = -1/3 sum_b dp^3 x_b . grad W(x_b) over the sites x_b != 0 of the cubic lattice of spacing dp
+// [19]: the SPH gradient of a linear field on that lattice is M times the exact one (Wendland C2
+// at h = 1.4 dp: 0.9914). Scaling grad W by 1/M makes it exact.
+PetscReal KernelLatticeGradientMoment(const Kernel *k, PetscReal dp);
+
 // Linear stability [2] (docs/model.md) of the cubic particle lattice of spacing dp under a uniform pressure p > 0,
 // with density by continuity (docs/model.md, "Lattice stability"). Displacing the particles by
 // e cos(q . x) changes the pressure force on each by -(2 m p / rho^2) M(q) e, with

@@ -14,6 +14,12 @@ extern const char *const DeltaSPHTypes[];
 // low-dissipation Riemann solver's [17] (Zhang, Hu & Adams 2017).
 typedef enum { DISSIPATION_MONAGHAN = 0, DISSIPATION_RIEMANN = 1 } DissipationType;
 extern const char *const DissipationTypes[];
+// grad W as the kernel's, or scaled by 1/M [19] so that it is exact on the initial lattice.
+typedef enum { KERNEL_GRADIENT_EXACT = 0, KERNEL_GRADIENT_LATTICE = 1 } KernelGradientType;
+extern const char *const KernelGradientTypes[];
+// A particle's mass: rho0 dp^3, or its initial density times dp^3 [20].
+typedef enum { PARTICLE_MASS_RHO0 = 0, PARTICLE_MASS_DENSITY = 1 } ParticleMassType;
+extern const char *const ParticleMassTypes[];
 
 typedef struct {
   PetscReal    rho0;      // reference density [kg/m^3]
@@ -37,8 +43,17 @@ typedef struct {
   PetscReal    nu;        // kinematic viscosity [m^2/s] of the laminar term (0: off)
   PetscReal    nu4;       // 4 nu
   PetscReal    p_series;  // from this pressure up, |e| <= 0.01 in PhysicsHydrostaticDensityDifference for any pair in reach
-  Kernel       kernel;
+  KernelGradientType kernel_gradient; // -sph_kernel_gradient
+  PetscReal    gradient_moment;        // M of [19] at set-up (1 with -sph_kernel_gradient exact)
+  ParticleMassType particle_mass;      // -sph_particle_mass
+  Kernel       kernel;  // with -sph_kernel_gradient lattice its cF holds the 1/M of [19]
 } Physics;
+
+// The mass of a particle of initial density rho on the lattice of spacing dp [20].
+static inline PetscReal PhysicsParticleMass(const Physics *ph, PetscReal rho, PetscReal dp)
+{
+  return (ph->particle_mass == PARTICLE_MASS_DENSITY ? rho : ph->rho0) * dp * dp * dp;
+}
 
 // The largest density diffusion coefficient that the Verlet scheme (-ts_type sphverlet) keeps
 // stable (docs/model.md, "Time integration").
