@@ -38,6 +38,7 @@ static PetscErrorCode SetUpPhysics(Physics *ph, const char *kernel, PetscReal h,
   ph->c0    = c0;
   ph->alpha = 0; // the artificial viscosity would add to the viscous force
   ph->g[2]  = gz;
+  ph->kernel_gradient = KERNEL_GRADIENT_EXACT; // the kernels' own lattice errors; [19] is checked apart
   PetscCall(PhysicsSetUp(PETSC_COMM_SELF, ph, h, dp, 1.0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -156,6 +157,13 @@ static PetscErrorCode TestViscosity(void)
                               (double)lin, (double)(100 * ex), (double)(100 * ey), (double)ez, tol > 0 ? "" : " [not checked]"));
       if (tol > 0) PetscCall(Report((PetscBool)(lin < 1e-10 && std::fabs(ex) < tol && std::fabs(ey) < tol && ez < 1e-10), msg));
       else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "  %s\n", msg));
+      // [19]: grad W scaled by 1/M makes the lattice Laplacian of a quadratic exact (the same moment).
+      const PetscReal M = KernelLatticeGradientMoment(&ph.kernel, dp);
+      ph.kernel.cF /= M;
+      SumAt(&ph, &L, i, PETSC_TRUE, PETSC_FALSE, &s, &aacc, &adrho);
+      const PetscReal lx = s.acc[0] / (2 * nu) - 1, ly = s.acc[1] / (4 * nu) - 1;
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "%-8s h = %.1f dp, -sph_kernel_gradient lattice (M = %.6f): lap(z^2) %+.1e, lap(x^2+y^2) %+.1e (exact: 1e-10)", kernels[ik], (double)hdp, (double)M, (double)lx, (double)ly));
+      PetscCall(Report((PetscBool)(std::fabs(lx) < 1e-10 && std::fabs(ly) < 1e-10), msg));
     }
   // Momentum: the viscous forces of a pair with different densities and masses are opposite.
   {
