@@ -51,6 +51,8 @@ TABLE = [
     ("force point without force", ["-tank_force_point", "0,0,0"], r"object tank: -tank_force_point is given without -tank_force true"),
     ("wall gauges without mdbc", ["-sph_boundary", "dbc", "-sph_gauge_pressure", "0.1,0.01,0.01", "-sph_gauge_pressure_method", "wall"], r"-sph_gauge_pressure_method wall needs -sph_boundary mdbc"),
     ("unknown dissipation", ["-sph_dissipation", "sticky"], r"sticky"),
+    ("unknown kernel gradient", ["-sph_kernel_gradient", "corrected"], r"corrected for -sph_kernel_gradient"),
+    ("unknown particle mass", ["-sph_particle_mass", "heavy"], r"heavy for -sph_particle_mass"),
     ("Riemann limiter slope zero", ["-sph_riemann_eta", "0"], r"-sph_riemann_eta 0\.? must be positive"),
     ("negative shifting coefficient", ["-sph_shifting", "-1"], r"-sph_shifting -1\.? must not be negative"),
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
