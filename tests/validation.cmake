@@ -32,17 +32,18 @@ sph_validation_run(validation_cube_run 2 validation_cube -options_file ${SPH_CAS
 sph_validation_check(validation_cube_inside validation_cube ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py validation_cube --box 0,0,0,0.12,0.12,inf --margin 0.0025)
 sph_validation_check(validation_cube_energy validation_cube ${SPH_VALIDATE} energy validation_cube --max-growth 0.01 --plot validation_cube/energy.png)
 
-# Still water at dp = H/10, the case as written (the default scheme): settled pressure at five depths against rho0 g (H - z) (RMS within 3 % of
-# rho0 g H), rest (largest speed below 1e-3 sqrt(gH)), start-up oscillation period at mid depth
-# against 4H/c0 (within 15 %). The restart of this case (mdbc walls) is validation_probes_restart.
+# Still water at dp = H/10, the case as written (the default scheme): settled pressure at five
+# depths against rho0 g (H - z) (RMS within 3 % of rho0 g H), rest (largest speed below
+# 1e-3 sqrt(gH)), start-up oscillation period at mid depth against 4H/c0 (within 15 %). The
+# restart of this case (mdbc walls) is validation_probes_restart.
 sph_validation_run(validation_still_run 2 validation_still -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 -sph_output_interval 0 -sph_output_dir validation_still)
 sph_validation_check(validation_still_check validation_still ${SPH_VALIDATE} still-water validation_still --depth 0.1 --settle 0.8 --plot validation_still/still_water.png)
 # The same tank with the seed's scheme: cubic spline at h = 1.2 dp, whose particle lattice is
 # unstable under pressure (physics_pair), DBC walls, no density diffusion, the kernel's own
-# gradient and masses rho0 dp^3. The columns of
-# particles next to the walls start sliding past each other and the water never comes to rest;
-# the side walls soften the column: rest and period are known misses, printed, not asserted. In
-# the slab 0.04 m wide that these numbers were first measured in (docs/validation.md).
+# gradient and masses rho0 dp^3. The columns of particles next to the walls start sliding past
+# each other and the water never comes to rest; the side walls soften the column: rest and
+# period are known misses, printed, not asserted. In the slab 0.04 m wide that these numbers
+# were first measured in (docs/validation.md).
 set(SPH_SEED_SCHEME -sph_kernel cubic -sph_hfac 1.2 -sph_boundary dbc -sph_kernel_gradient exact -sph_particle_mass rho0 ${SPH_STILL_SLAB})
 sph_validation_run(validation_still_seed_run 2 validation_still_seed -options_file ${SPH_CASES}/still_water.opts -sph_dp 0.01 ${SPH_SEED_SCHEME} -sph_delta_sph none -sph_output_interval 0 -sph_output_dir validation_still_seed)
 sph_validation_check(validation_still_seed_check validation_still_seed ${SPH_VALIDATE} still-water validation_still_seed --depth 0.1 --settle 0.8 --report-only speed,period --plot validation_still_seed/still_water.png)
