@@ -2,10 +2,11 @@
 // by the physics).
 #include "sph/bodyforce.h"
 #include "sph/errors.h"
+#include "sph/space.h"
 
 PetscErrorCode BodyForceSetFromOptions(MPI_Comm comm, const Physics *ph, BodyForceParams *bf)
 {
-  PetscInt  nc = 3, nz = 6;
+  PetscInt  nc, nz;
   PetscReal zone[6];
   PetscBool set, setz, setr;
 
@@ -14,13 +15,12 @@ PetscErrorCode BodyForceSetFromOptions(MPI_Comm comm, const Physics *ph, BodyFor
   bf->rmin = ph->kernel.support;
   PetscOptionsBegin(comm, NULL, "Body force options", NULL);
   PetscCall(PetscOptionsReal("-sph_central_gravity", "Central gravity G [m^3/s^2]: acceleration -G (x - c)/max(r, rmin)^3 towards -sph_central_point, added to -sph_gravity (0: off)", NULL, bf->G, &bf->G, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_central_point", "Centre c of the central gravity x,y,z [m] (default 0,0,0)", NULL, bf->c, &nc, &set));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_central_point", "Centre c of the central gravity x,y,z [m] (default 0,0,0)", ph->dim, SPACE_POINTS, 1, PETSC_TRUE, bf->c, &nc, &set));
   PetscCall(PetscOptionsReal("-sph_central_rmin", "Radius inside which the central pull falls linearly to 0 at the centre [m] (default: the kernel support, 2h for the cubic spline)", NULL, bf->rmin, &bf->rmin, NULL));
   bf->damp_rate = 10;
-  PetscCall(PetscOptionsRealArray("-sph_damping_zone", "Damping zone x0,y0,z0,x1,y1,z1 [m]: from the plane through x0 normal to x1 - x0, a drag -sigma v whose rate grows as sigma_max s^2 to sigma_max at x1 and stays there beyond (s: the distance from the plane over |x1 - x0|) (default: none)", NULL, zone, &nz, &setz));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_damping_zone", "Damping zone x0,y0,z0,x1,y1,z1 [m]: from the plane through x0 normal to x1 - x0, a drag -sigma v whose rate grows as sigma_max s^2 to sigma_max at x1 and stays there beyond (s: the distance from the plane over |x1 - x0|) (default: none)", ph->dim, SPACE_POINTS, 2, PETSC_TRUE, zone, &nz, &setz));
   PetscCall(PetscOptionsReal("-sph_damping_rate", "Largest rate sigma_max of the damping zone [1/s]", NULL, bf->damp_rate, &bf->damp_rate, &setr));
   PetscOptionsEnd();
-  PetscCheck(!setz || nz == 6, comm, SPH_ERR_INPUT, "-sph_damping_zone takes 6 values x0,y0,z0,x1,y1,z1, got %" PetscInt_FMT, nz);
   PetscCheck(bf->damp_rate >= 0, comm, SPH_ERR_INPUT, "-sph_damping_rate %g must not be negative", (double)bf->damp_rate);
   PetscCheck(setz || !setr, comm, SPH_ERR_INPUT, "-sph_damping_rate %g is given without -sph_damping_zone", (double)bf->damp_rate);
   if (setz) {
@@ -31,7 +31,6 @@ PetscErrorCode BodyForceSetFromOptions(MPI_Comm comm, const Physics *ph, BodyFor
       bf->damp_e[d]  = (zone[3 + d] - zone[d]) / L2;
     }
   } else bf->damp_rate = 0;
-  PetscCheck(!set || nc == 3, comm, SPH_ERR_INPUT, "-sph_central_point takes 3 values, got %" PetscInt_FMT, nc);
   PetscCheck(bf->G >= 0, comm, SPH_ERR_INPUT, "-sph_central_gravity %g must not be negative", (double)bf->G);
   PetscCheck(bf->rmin > 0, comm, SPH_ERR_INPUT, "-sph_central_rmin %g must be positive", (double)bf->rmin);
   PetscFunctionReturn(PETSC_SUCCESS);

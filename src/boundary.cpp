@@ -140,6 +140,7 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
     return BOUNDARY_FIT_NONE;
   }
   const PetscReal shepard = b[0] / A[0][0];
+  if (ph->dim == 2) A[2][2] = 1; // in the x-z plane the fit has no y gradient: its row and column are 0
   if (std::fabs(Solve4(A, b, y)) < BOUNDARY_DET_MIN) {
     *rho_b = shepard;
     return BOUNDARY_FIT_SHEPARD;

@@ -1,19 +1,56 @@
 #include "sph/domain.h"
 #include "sph/errors.h"
 #include "sph/log.h"
+#include "sph/space.h"
 #include <vector>
 
 static PetscErrorCode DomainSetUpLayout(Domain *dom);
 
+// The DMDA of n cells per axis on P ranks per axis (PETSC_DECIDE) with l[d] cells per rank (or
+// NULL): 3D, or in 2D over x and z (the DMDA's second axis).
+static PetscErrorCode DomainCreateDA(MPI_Comm comm, PetscInt dim, const PetscInt n[3], const PetscInt P[3], PetscInt *const l[3], DM *da)
+{
+  PetscFunctionBeginUser;
+  if (dim == 3) PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[1], n[2], P[0], P[1], P[2], 1, 0, l[0], l[1], l[2], da));
+  else PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[2], P[0], P[2], 1, 0, l[0], l[2], da));
+  PetscCall(PetscObjectSetName((PetscObject)*da, "cells"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The DMDA's cells, ranks, this rank's corner and size, and the cells per rank, along x, y, z
+// (in 2D one cell and one rank across y).
+static PetscErrorCode DomainGetDA(const Domain *dom, PetscInt n[3], PetscInt P[3], PetscInt xs[3], PetscInt xm[3], const PetscInt *l[3])
+{
+  static const PetscInt one = 1;
+  PetscInt              a[3], p[3], s[3], m[3];
+  const PetscInt       *r[3];
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetInfo(dom->da, NULL, &a[0], &a[1], &a[2], &p[0], &p[1], &p[2], NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(dom->da, &r[0], &r[1], &r[2]));
+  PetscCall(DMDAGetCorners(dom->da, &s[0], &s[1], &s[2], &m[0], &m[1], &m[2]));
+  const PetscInt map[3] = {0, dom->dim == 3 ? 1 : -1, dom->dim == 3 ? 2 : 1}; // the DMDA's axis of x, y, z
+  for (PetscInt d = 0; d < 3; d++) {
+    const PetscInt e = map[d];
+    n[d]             = e < 0 ? 1 : a[e];
+    P[d]             = e < 0 ? 1 : p[e];
+    xs[d]            = e < 0 ? 0 : s[e];
+    xm[d]            = e < 0 ? 1 : m[e];
+    l[d]             = e < 0 ? &one : r[e];
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 const char *const OutsidePolicies[] = {"remove", "error", "OutsidePolicy", "OUTSIDE_", NULL};
 
-PetscErrorCode DomainSetFromOptions(MPI_Comm comm, Domain *dom)
+PetscErrorCode DomainSetFromOptions(MPI_Comm comm, PetscInt dim, Domain *dom)
 {
   char     periodic[8] = "";
-  PetscInt nb          = 6;
+  PetscInt nb;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(dom, sizeof(*dom)));
+  dom->dim         = dim;
   dom->outside     = OUTSIDE_REMOVE;
   dom->balance     = 1.15;
   dom->wall_weight = 0.2;
@@ -21,14 +58,14 @@ PetscErrorCode DomainSetFromOptions(MPI_Comm comm, Domain *dom)
   PetscCall(PetscOptionsEnum("-sph_outside", "What to do with a particle that leaves the domain: remove (reported) or error", NULL, OutsidePolicies, (PetscEnum)dom->outside, (PetscEnum *)&dom->outside, NULL));
   PetscCall(PetscOptionsReal("-sph_balance", "Recompute the rank boxes when the load imbalance (max/mean work per rank) exceeds this (0: never)", NULL, dom->balance, &dom->balance, NULL));
   PetscCall(PetscOptionsReal("-sph_balance_wall_weight", "Work of a fixed wall particle relative to a fluid particle, for load balancing", NULL, dom->wall_weight, &dom->wall_weight, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by the kernel support, and by its height above)", NULL, dom->box, &nb, &dom->box_set));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_domain", "Domain xmin,ymin,zmin,xmax,ymax,zmax [m] (default: the particles' box, widened by the kernel support, and by its height above)", dim, SPACE_BOX, 1, PETSC_TRUE, dom->box, &nb, &dom->box_set));
   PetscCall(PetscOptionsString("-sph_periodic", "Periodic directions, e.g. x or xy: the domain box (-sph_domain, by default the particles' box along these directions) is one period", NULL, periodic, periodic, sizeof(periodic), NULL));
   PetscOptionsEnd();
   for (const char *c = periodic; *c; c++) {
     PetscCheck(*c >= 'x' && *c <= 'z', comm, SPH_ERR_INPUT, "-sph_periodic %s: use the letters x, y and z", periodic);
+    PetscCheck(*c != 'y' || dim == 3, comm, SPH_ERR_INPUT, "-sph_periodic %s: with -sph_dim 2 there is no y direction (use x and z)", periodic);
     dom->periodic[*c - 'x'] = PETSC_TRUE;
   }
-  PetscCheck(!dom->box_set || nb == 6, comm, SPH_ERR_INPUT, "-sph_domain takes 6 values, got %" PetscInt_FMT, nb);
   PetscCheck(dom->balance == 0 || dom->balance >= 1, comm, SPH_ERR_INPUT, "-sph_balance %g must be 0 (off) or at least 1", (double)dom->balance);
   PetscCheck(dom->wall_weight >= 0, comm, SPH_ERR_INPUT, "-sph_balance_wall_weight %g must not be negative", (double)dom->wall_weight);
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -43,13 +80,15 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   for (PetscInt d = 0; d < 3; d++) {
-    PetscCheck(hi[d] > lo[d], comm, SPH_ERR_INPUT, "domain is empty along %c: [%g, %g]", (char)('x' + d), (double)lo[d], (double)hi[d]);
-    dom->lo[d] = lo[d];
-    dom->hi[d] = hi[d];
-    n[d]       = PetscMax(1, (PetscInt)std::floor((hi[d] - lo[d]) / cellmin));
+    const bool across = dom->dim == 2 && d == 1; // one cell about the plane y = 0
+    PetscCheck(across || hi[d] > lo[d], comm, SPH_ERR_INPUT, "domain is empty along %c: [%g, %g]", (char)('x' + d), (double)lo[d], (double)hi[d]);
+    dom->lo[d] = across ? -0.5 * cellmin : lo[d];
+    dom->hi[d] = across ? 0.5 * cellmin : hi[d];
+    n[d]       = across ? 1 : PetscMax(1, (PetscInt)std::floor((hi[d] - lo[d]) / cellmin));
   }
-  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, n[0], n[1], n[2], PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE, 1, 0, NULL, NULL, NULL, &dom->da));
-  PetscCall(PetscObjectSetName((PetscObject)dom->da, "cells"));
+  const PetscInt decide[3] = {PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE};
+  PetscInt *const none[3]  = {NULL, NULL, NULL};
+  PetscCall(DomainCreateDA(comm, dom->dim, n, decide, none, &dom->da));
   // Slices along x by default; -da_processors_x/y/z choose any other layout.
   for (const char *opt : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
     PetscCall(PetscOptionsHasName(NULL, NULL, opt, &flg));
@@ -74,16 +113,14 @@ static PetscErrorCode DomainSetUpLayout(Domain *dom)
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(DMDAGetInfo(dom->da, NULL, &n[0], &n[1], &n[2], &P[0], &P[1], &P[2], NULL, NULL, NULL, NULL, NULL, NULL));
-  PetscCall(DMDAGetOwnershipRanges(dom->da, &l[0], &l[1], &l[2]));
-  PetscCall(DMDAGetCorners(dom->da, &xs[0], &xs[1], &xs[2], &xm[0], &xm[1], &xm[2]));
+  PetscCall(DomainGetDA(dom, n, P, xs, xm, l));
   for (PetscInt d = 0; d < 3; d++) {
     const PetscReal lo = dom->lo[d], hi = dom->hi[d];
     dom->n[d]          = n[d];
     dom->P[d]          = (PetscMPIInt)P[d];
     dom->cell[d]       = (hi - lo) / n[d];
     // -da_grid_* may have changed the cell count: cells must still hold the kernel support.
-    PetscCheck(dom->cell[d] >= dom->cellmin * (1.0 - 1e-12), comm, SPH_ERR_INPUT, "cells along %c are %g m wide, less than the kernel support %g m (check -da_grid_%c)", (char)('x' + d), (double)dom->cell[d], (double)dom->cellmin, (char)('x' + d));
+    PetscCheck(dom->cell[d] >= dom->cellmin * (1.0 - 1e-12), comm, SPH_ERR_INPUT, "cells along %c are %g m wide, less than the kernel support %g m (check -da_grid_%c)", (char)('x' + d), (double)dom->cell[d], (double)dom->cellmin, (char)(dom->dim == 2 && d == 2 ? 'y' : 'x' + d));
     PetscCall(PetscFree(dom->proc_of[d]));
     PetscCall(PetscFree(dom->start[d]));
     PetscCall(PetscMalloc1(n[d], &dom->proc_of[d]));
@@ -147,10 +184,10 @@ PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], const
       l[d][p] = c - first;
     }
   }
-  DM da;
-  PetscCall(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom->n[0], dom->n[1], dom->n[2], dom->P[0], dom->P[1], dom->P[2], 1, 0, l[0], l[1], l[2], &da));
+  DM             da;
+  const PetscInt P[3] = {dom->P[0], dom->P[1], dom->P[2]};
+  PetscCall(DomainCreateDA(comm, dom->dim, dom->n, P, l, &da));
   PetscCall(DMSetUp(da));
-  PetscCall(PetscObjectSetName((PetscObject)da, "cells"));
   PetscCall(DMDestroy(&dom->da));
   dom->da = da;
   for (PetscInt d = 0; d < 3; d++) PetscCall(PetscFree(l[d]));

@@ -47,7 +47,7 @@ static void ForEachSite(const Geometry *geo, Visit visit)
 }
 
 // The options of a bathymetry bed (prefix "NAME_"), within the object's options block.
-static PetscErrorCode BedOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscBool req, Bathymetry *b, PetscBool *region_set)
+static PetscErrorCode BedOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, PetscBool req, Bathymetry *b, PetscBool *region_set)
 {
   const MPI_Comm comm    = PetscOptionsObject->comm;
   const char    *prefix  = PetscOptionsObject->prefix;
@@ -56,7 +56,7 @@ static PetscErrorCode BedOptions(PetscOptionItems *PetscOptionsObject, const cha
   PetscFunctionBeginUser;
   PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-profile", "Bed profile z = f(x,y): flat, slope, step or file (required)", BathymetryProfiles, PROFILE_FILE + 1, &profile, req));
   b->profile = (BathymetryProfile)profile;
-  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-region", "Bed region xmin,ymin,xmax,ymax [m] (required; profile file: default the file's grid)", 4, b->region, (PetscBool)(req && b->profile != PROFILE_FILE), PETSC_FALSE, region_set));
+  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-region", "Bed region xmin,ymin,xmax,ymax [m] (required; profile file: default the file's grid)", dim, SPACE_HBOX, b->region, (PetscBool)(req && b->profile != PROFILE_FILE), PETSC_FALSE, region_set));
   if (b->profile == PROFILE_FILE) {
     PetscBool set;
     PetscCall(PetscOptionsString("-file", "Bed heights: a line 'nx ny x0 y0 dx dy', then ny rows of nx heights [m]; '#' comments (required)", NULL, "", b->file, sizeof(b->file), &set));
@@ -75,15 +75,16 @@ static PetscErrorCode BedOptions(PetscOptionItems *PetscOptionsObject, const cha
 }
 
 // A bed's file read and its region checked against it (the file's grid by default).
-static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscReal dp, PetscBool region_set, Bathymetry *b)
+static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscInt dim, PetscReal dp, PetscBool region_set, Bathymetry *b)
 {
   char prefix[OBJECT_NAME_LEN + 1];
 
   PetscFunctionBeginUser;
   PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", name));
   if (b->profile == PROFILE_FILE) {
-    PetscCall(BathymetryRead(comm, name, b));
-    const PetscReal grid[4] = {b->x0, b->y0, b->x0 + (b->nx - 1) * b->dx, b->y0 + (b->ny - 1) * b->dy}, tol = SHAPE_SITE_TOL * dp;
+    PetscCall(BathymetryRead(comm, name, dim, b));
+    const PetscReal W = SPACE_HALF_WIDTH, tol = SHAPE_SITE_TOL * dp; // in 2D the one row holds across y
+    const PetscReal grid[4] = {b->x0, dim == 2 ? -W : b->y0, b->x0 + (b->nx - 1) * b->dx, dim == 2 ? W : b->y0 + (b->ny - 1) * b->dy};
     if (!region_set) PetscCall(PetscArraycpy(b->region, grid, 4));
     PetscCheck(b->region[0] >= grid[0] - tol && b->region[1] >= grid[1] - tol && b->region[2] <= grid[2] + tol && b->region[3] <= grid[3] + tol, comm, SPH_ERR_INPUT, "object %s: -%sregion [%g, %g] x [%g, %g] exceeds the grid of bathymetry file %s, [%g, %g] x [%g, %g]", name, prefix, (double)b->region[0], (double)b->region[2], (double)b->region[1], (double)b->region[3], b->file, (double)grid[0], (double)grid[2], (double)grid[1], (double)grid[3]);
   }
@@ -92,14 +93,14 @@ static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscReal dp, P
 }
 
 // The load output of object o (within its options block): -NAME_force, -NAME_force_point.
-static PetscErrorCode ForceOptions(PetscOptionItems *PetscOptionsObject, GeometryObject *o)
+static PetscErrorCode ForceOptions(PetscOptionItems *PetscOptionsObject, PetscInt dim, GeometryObject *o)
 {
   const MPI_Comm comm   = PetscOptionsObject->comm;
   const char    *prefix = PetscOptionsObject->prefix;
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsBool("-force", "Write the force and moment the fluid exerts on this wall object to <output dir>/force_NAME.csv every -sph_probe_interval (default false)", NULL, o->force, &o->force, NULL));
-  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-force_point", "Point x,y,z of the moment in force_NAME.csv [m] (default: the centre of the object's particles' box)", 3, o->force_point, PETSC_FALSE, PETSC_FALSE, &o->force_point_set));
+  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-force_point", "Point x,y,z of the moment in force_NAME.csv [m] (default: the centre of the object's particles' box)", dim, SPACE_POINTS, o->force_point, PETSC_FALSE, PETSC_FALSE, &o->force_point_set));
   PetscCheck(!o->force || o->kind != KIND_FLUID, comm, SPH_ERR_INPUT, "object %s: -%sforce true: forces are measured on wall objects, and %s is fluid", o->name, prefix, o->name);
   PetscCheck(o->force || !o->force_point_set, comm, SPH_ERR_INPUT, "object %s: -%sforce_point is given without -%sforce true", o->name, prefix, prefix);
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -125,21 +126,30 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   PetscCheck(o->sh.type != SHAPE_BATHYMETRY || o->kind == KIND_WALL, comm, SPH_ERR_INPUT, "object %s: a bathymetry is made of wall particles: -%skind fluid is not allowed", o->name, prefix);
   switch (o->sh.type) {
   case SHAPE_BOX:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Box xmin,ymin,zmin,xmax,ymax,zmax [m] (required; hollow: the inner faces)", 6, o->sh.box, req, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Box xmin,ymin,zmin,xmax,ymax,zmax [m] (required; hollow: the inner faces)", geo->dim, SPACE_BOX, o->sh.box, req, PETSC_FALSE, NULL));
     for (PetscInt d = 0; d < 3; d++) PetscCheck(o->sh.box[d + 3] > o->sh.box[d], comm, SPH_ERR_INPUT, "object %s: -%sbox is empty along %c: [%g, %g]", o->name, prefix, (char)('x' + d), (double)o->sh.box[d], (double)o->sh.box[d + 3]);
     break;
   case SHAPE_CYLINDER:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "Centre of the near end x,y,z [m] (required)", 3, o->sh.center, req, PETSC_FALSE, NULL));
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-axis", "Axis from the near end to the far end x,y,z, normalised (default 0,0,1)", 3, o->sh.axis, PETSC_FALSE, PETSC_TRUE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "Centre of the near end x,y,z [m] (2D: the circle's centre x,z) (required)", geo->dim, SPACE_POINTS, o->sh.center, req, PETSC_FALSE, NULL));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-radius", "Radius [m] (required; hollow: the inner radius)", &o->sh.radius, req, OBJECT_REAL_POSITIVE));
-    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-length", "Length along the axis [m] (required; hollow: the inside length)", &o->sh.length, req, OBJECT_REAL_POSITIVE));
+    if (geo->dim == 3) {
+      PetscCall(ObjectOptionsVector(PetscOptionsObject, "-axis", "Axis from the near end to the far end x,y,z, normalised (default 0,0,1)", geo->dim, SPACE_POINTS, o->sh.axis, PETSC_FALSE, PETSC_TRUE, NULL));
+      PetscCall(ObjectOptionsReal(PetscOptionsObject, "-length", "Length along the axis [m] (required; hollow: the inside length)", &o->sh.length, req, OBJECT_REAL_POSITIVE));
+    } else { // a circle: the cylinder across the plane's unit width, its ends seams
+      for (const char *opt : {"-axis", "-length"}) PetscCall(SpaceCheckNot2D(comm, geo->dim, prefix, opt, "a cylinder is a circle in the x-z plane, its axis along y"));
+      o->sh.center[1] = -SPACE_HALF_WIDTH;
+      o->sh.axis[0] = o->sh.axis[2] = 0;
+      o->sh.axis[1]                 = 1;
+      o->sh.length                  = 2 * SPACE_HALF_WIDTH;
+    }
     break;
   case SHAPE_SPHERE:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "Centre x,y,z [m] (required)", 3, o->sh.center, req, PETSC_FALSE, NULL));
+    PetscCheck(geo->dim == 3, comm, SPH_ERR_INPUT, "object %s: -%sshape sphere has no 2D form (-sph_dim 2): a circle is -%sshape cylinder", o->name, prefix, prefix);
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "Centre x,y,z [m] (required)", geo->dim, SPACE_POINTS, o->sh.center, req, PETSC_FALSE, NULL));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-radius", "Radius [m] (required; hollow: the inner radius)", &o->sh.radius, req, OBJECT_REAL_POSITIVE));
     break;
   case SHAPE_BATHYMETRY:
-    PetscCall(BedOptions(PetscOptionsObject, o->name, req, &o->sh.bed, &region_set));
+    PetscCall(BedOptions(PetscOptionsObject, o->name, geo->dim, req, &o->sh.bed, &region_set));
     break;
   }
   if (o->kind != KIND_WALL) o->sh.hollow = PETSC_FALSE; // the built-in tank made fluid: a solid box
@@ -151,16 +161,16 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));
     PetscCheck(o->sh.layers >= 1, comm, SPH_ERR_INPUT, "object %s: -%slayers %" PetscInt_FMT " must be at least 1", o->name, prefix, o->sh.layers);
   }
-  PetscCall(ForceOptions(PetscOptionsObject, o));
+  PetscCall(ForceOptions(PetscOptionsObject, geo->dim, o));
   PetscOptionsEnd();
 
   if (o->kind == KIND_WALL) {
-    PetscCall(MotionSetFromOptions(comm, prefix, &o->motion));
+    PetscCall(MotionSetFromOptions(comm, prefix, geo->dim, &o->motion));
     if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
-  if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dp, region_set, &o->sh.bed));
+  if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
   ShapeExtent(&o->sh, geo->dp, o->extent);
-  for (PetscInt d = 0; d < 3; d++) ShapeSiteRange(geo->origin[d], geo->dp, o->extent[d], o->extent[d + 3], &o->lo[d], &o->hi[d]);
+  for (PetscInt d = 0; d < 3; d++) GeometrySiteRange(geo, d, o->extent[d], o->extent[d + 3], &o->lo[d], &o->hi[d]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -180,6 +190,8 @@ static void DefaultObjects(Geometry *geo)
     t->sh.box[i] = tank[i];
     c->sh.box[i] = col[i];
   }
+  if (geo->dim == 2) // across y as every 2D shape
+    for (GeometryObject *o : {t, c}) o->sh.box[1] = -SPACE_HALF_WIDTH, o->sh.box[4] = SPACE_HALF_WIDTH;
 }
 
 // Counts each object's particles, so that an object that makes none is an error now, and the
@@ -232,22 +244,23 @@ static PetscErrorCode GeometryCount(MPI_Comm comm, Geometry *geo)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, Geometry *geo)
+PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, PetscInt dim, Geometry *geo)
 {
   char     *names[GEOMETRY_MAX_OBJECTS + 1];
-  PetscInt  n = GEOMETRY_MAX_OBJECTS + 1, no = 3;
+  PetscInt  n = GEOMETRY_MAX_OBJECTS + 1, no;
   PetscBool given, origin_set;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(geo, sizeof(*geo)));
-  geo->dp = default_a / 10;
+  geo->dim = dim;
+  geo->dp  = default_a / 10;
   PetscOptionsBegin(comm, NULL, "Geometry options", NULL);
   PetscCall(PetscOptionsReal("-sph_dp", "Particle spacing [m] (default a/10 = 0.005715, the default dam break's)", NULL, geo->dp, &geo->dp, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_lattice_origin", "Lattice origin x,y,z [m]: particles sit at origin + (i + 1/2) dp (default 0,0,0)", NULL, geo->origin, &no, &origin_set));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_lattice_origin", "Lattice origin x,y,z [m]: particles sit at origin + (i + 1/2) dp (default 0,0,0)", dim, SPACE_POINTS, 1, PETSC_TRUE, geo->origin, &no, &origin_set));
   PetscCall(PetscOptionsStringArray("-sph_objects", "Objects of the case NAME1,NAME2,...; each reads -NAME_shape, -NAME_kind, ... Walls take lattice sites before fluids, earlier objects before later ones (default: the dam break, tank,column)", NULL, names, &n, &given));
   PetscOptionsEnd();
   PetscCheck(geo->dp > 0, comm, SPH_ERR_INPUT, "-sph_dp %g must be positive", (double)geo->dp);
-  PetscCheck(!origin_set || no == 3, comm, SPH_ERR_INPUT, "-sph_lattice_origin takes 3 values, got %" PetscInt_FMT, no);
+  if (dim == 2) geo->origin[1] = -0.5 * geo->dp; // the one layer's sites at y = 0
   if (given) {
     PetscCheck(n >= 1 && n <= GEOMETRY_MAX_OBJECTS, comm, SPH_ERR_INPUT, "-sph_objects lists %s%" PetscInt_FMT " objects: give 1 to %d", n > GEOMETRY_MAX_OBJECTS ? "more than " : "", PetscMin(n, GEOMETRY_MAX_OBJECTS), GEOMETRY_MAX_OBJECTS);
     geo->nobj = n;
@@ -345,7 +358,8 @@ void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscBool pe
     for (PetscInt d = 0; d < 3; d++) off[d] = 0;
     return;
   }
-  ShapeNearestSurfacePoint(&o->sh, geo->dp, periodic, x, q);
+  const PetscBool seam[3] = {periodic[0], (PetscBool)(periodic[1] || geo->dim == 2), periodic[2]}; // 2D: across y
+  ShapeNearestSurfacePoint(&o->sh, geo->dp, seam, x, q);
   for (PetscInt d = 0; d < 3; d++) off[d] = 2 * (q[d] - x[d]);
 }
 

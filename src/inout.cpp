@@ -70,8 +70,8 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", in->name));
     in->motion.type = MOTION_VELOCITY;
     PetscOptionsBegin(comm, prefix, "Inlet options", NULL);
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Buffer zone xmin,ymin,zmin,xmax,ymax,zmax [m], faces best on lattice planes; its face the velocity points at is the inflow plane (required)", 6, in->box, PETSC_TRUE, PETSC_FALSE, NULL));
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Inflow velocity vx,vy,vz [m/s], along x, y or z (required)", 3, v, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Buffer zone xmin,ymin,zmin,xmax,ymax,zmax [m], faces best on lattice planes; its face the velocity points at is the inflow plane (required)", geo->dim, SPACE_BOX, in->box, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Inflow velocity vx,vy,vz [m/s], along x, y or z (required)", geo->dim, SPACE_POINTS, v, PETSC_TRUE, PETSC_FALSE, NULL));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-ramp", "Smooth start: the inflow velocity grows as (1 - cos(pi t/ramp))/2 over this time [s] (default 0: none)", &in->motion.ramp, PETSC_FALSE, OBJECT_REAL_NONNEGATIVE));
     PetscOptionsEnd();
     PetscCall(CheckBox(comm, in->name, in->box));
@@ -85,7 +85,7 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     in->plane = in->sign > 0 ? in->box[in->axis + 3] : in->box[in->axis];
     in->count = 1;
     for (PetscInt d = 0; d < 3; d++) {
-      ShapeSiteRange(geo->origin[d], geo->dp, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
+      GeometrySiteRange(geo, d, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
       PetscCheck(hi[d] >= lo[d], comm, SPH_ERR_INPUT, "inlet %s: -%s_box holds no lattice site along %c", in->name, in->name, (char)('x' + d));
       in->count *= hi[d] - lo[d] + 1;
     }
@@ -102,7 +102,7 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
     PetscCall(PetscStrncpy(out->name, names[k], OBJECT_NAME_LEN));
     PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", out->name));
     PetscOptionsBegin(comm, prefix, "Outlet options", NULL);
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m], at least kernel support + dp thick: fluid particles that enter it flow on as outlet buffer, and are removed once they leave it (required)", 6, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-box", "Region xmin,ymin,zmin,xmax,ymax,zmax [m], at least kernel support + dp thick: fluid particles that enter it flow on as outlet buffer, and are removed once they leave it (required)", geo->dim, SPACE_BOX, out->box, PETSC_TRUE, PETSC_FALSE, NULL));
     PetscOptionsEnd();
     PetscCall(CheckBox(comm, out->name, out->box));
     // Fluid just short of the outlet must find outlet buffer particles across its kernel support.
@@ -215,7 +215,7 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
   for (PetscInt k = 0; k < io->ninlet; k++) {
     const Inlet *in = &io->inlet[k];
     PetscInt     lo[3], hi[3];
-    for (PetscInt d = 0; d < 3; d++) ShapeSiteRange(geo->origin[d], geo->dp, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
+    for (PetscInt d = 0; d < 3; d++) GeometrySiteRange(geo, d, in->box[d], in->box[d + 3], &lo[d], &hi[d]);
     for (PetscInt c = lo[2]; c <= hi[2]; c++)
       for (PetscInt b = lo[1]; b <= hi[1]; b++)
         for (PetscInt a = lo[0]; a <= hi[0]; a++) {

@@ -3,6 +3,7 @@
 //   velocity       v = velocity r(s),                    x = x0 + velocity R(s), R(s) = int_0^s r
 //   sine           x = x0 + direction amplitude r(s) (sin(2 pi s/period + phase) - sin(phase))
 //   rotation       angular velocity omega r(s) about axis through center, angle omega R(s)
+//                  (in 2D the axis is +y: a positive angle turns +z towards +x)
 //   rotation_sine  angle theta = r(s) (omega period/(2 pi)) (sin(2 pi s/period + phase) - sin(phase)):
 //                  the angular velocity is omega cos(2 pi s/period + phase) once the ramp is over.
 //                  The ramp multiplies the angle, not the angular velocity, so theta stays a
@@ -18,7 +19,7 @@
 
 const char *const MotionTypes[] = {"none", "velocity", "sine", "rotation", "rotation_sine", "MotionType", "MOTION_", NULL};
 
-PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], Motion *mo)
+PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt dim, Motion *mo)
 {
   PetscInt type = MOTION_NONE;
 
@@ -33,16 +34,20 @@ PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], Motion *
   case MOTION_NONE:
     break;
   case MOTION_VELOCITY:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Velocity vx,vy,vz [m/s] (required)", 3, mo->velocity, PETSC_TRUE, PETSC_FALSE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Velocity vx,vy,vz [m/s] (required)", dim, SPACE_POINTS, mo->velocity, PETSC_TRUE, PETSC_FALSE, NULL));
     break;
   case MOTION_SINE:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-direction", "Direction of the stroke x,y,z, normalised (required)", 3, mo->direction, PETSC_TRUE, PETSC_TRUE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-direction", "Direction of the stroke x,y,z, normalised (required)", dim, SPACE_POINTS, mo->direction, PETSC_TRUE, PETSC_TRUE, NULL));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-amplitude", "Displacement amplitude [m] (required)", &mo->amplitude, PETSC_TRUE, OBJECT_REAL_POSITIVE));
     break;
   case MOTION_ROTATION:
   case MOTION_ROTATION_SINE:
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "A point of the rotation axis x,y,z [m] (required)", 3, mo->center, PETSC_TRUE, PETSC_FALSE, NULL));
-    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-axis", "Rotation axis x,y,z, normalised, right-handed (default 0,0,1)", 3, mo->axis, PETSC_FALSE, PETSC_TRUE, NULL));
+    PetscCall(ObjectOptionsVector(PetscOptionsObject, "-center", "A point of the rotation axis x,y,z [m] (required)", dim, SPACE_POINTS, mo->center, PETSC_TRUE, PETSC_FALSE, NULL));
+    if (dim == 3) PetscCall(ObjectOptionsVector(PetscOptionsObject, "-axis", "Rotation axis x,y,z, normalised, right-handed (default 0,0,1)", dim, SPACE_POINTS, mo->axis, PETSC_FALSE, PETSC_TRUE, NULL));
+    else {
+      PetscCall(SpaceCheckNot2D(comm, dim, prefix, "-axis", "rotations in the x-z plane are about the y axis"));
+      mo->axis[1] = 1, mo->axis[2] = 0;
+    }
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-omega", mo->type == MOTION_ROTATION ? "Angular velocity [rad/s] (required)" : "Amplitude of the angular velocity [rad/s] (required)", &mo->omega, PETSC_TRUE, OBJECT_REAL_ANY));
     break;
   }

@@ -23,18 +23,18 @@ static PetscErrorCode GetNames(const PetscOptionItems *PetscOptionsObject, const
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode ObjectOptionsVector(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscInt n, PetscReal v[], PetscBool required, PetscBool unit, PetscBool *given)
+PetscErrorCode ObjectOptionsVector(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscInt dim, SpaceLayout layout, PetscReal v[], PetscBool required, PetscBool unit, PetscBool *given)
 {
-  OptionNames nm;
-  PetscInt    got = n;
-  PetscBool   set;
+  OptionNames    nm;
+  const PetscInt n = SpaceItemSize(3, layout);
+  PetscInt       got;
+  PetscBool      set;
 
   PetscFunctionBeginUser;
   PetscCall(GetNames(PetscOptionsObject, opt, &nm));
-  PetscCall(PetscOptionsRealArray(opt, text, NULL, v, &got, &set));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, opt, text, dim, layout, 1, PETSC_TRUE, v, &got, &set));
   if (given) *given = set;
   PetscCheck(set || !required, PetscOptionsObject->comm, SPH_ERR_INPUT, "object %s: %s is required: %s", nm.object, nm.option, text);
-  PetscCheck(!set || got == n, PetscOptionsObject->comm, SPH_ERR_INPUT, "object %s: %s takes %" PetscInt_FMT " comma-separated values, got %" PetscInt_FMT, nm.object, nm.option, n, got);
   if (unit) {
     PetscReal norm = 0;
     for (PetscInt d = 0; d < n; d++) norm += v[d] * v[d];

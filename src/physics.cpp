@@ -1,5 +1,6 @@
 #include "sph/physics.h"
 #include "sph/errors.h"
+#include "sph/space.h"
 
 const char *const DeltaSPHTypes[]    = {"none", "molteni", "fourtakas", "DeltaSPHType", "DELTA_SPH_", NULL};
 const char *const DissipationTypes[] = {"monaghan", "riemann", "DissipationType", "DISSIPATION_", NULL};
@@ -9,6 +10,7 @@ const char *const ParticleMassTypes[]   = {"rho0", "density", "ParticleMassType"
 void PhysicsDefaults(Physics *ph)
 {
   *ph             = Physics{};
+  ph->dim         = 3;
   ph->rho0        = 1000.0;
   ph->c0          = 0.0; // 10 sqrt(|g| Hmax) at set-up
   ph->gamma       = 7.0;
@@ -41,13 +43,14 @@ static PetscErrorCode PhysicsVerletRun(PetscBool *verlet)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
+PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, PetscInt dim, Physics *ph)
 {
-  PetscInt  ng = 3;
-  PetscBool set, verlet;
+  PetscInt  ng;
+  PetscBool set, gset, verlet;
 
   PetscFunctionBeginUser;
   PhysicsDefaults(ph);
+  ph->dim = dim;
   PetscCall(PhysicsVerletRun(&verlet));
   PetscOptionsBegin(comm, NULL, "Physics options", NULL);
   PetscCall(PetscOptionsEnum("-sph_kernel", "Smoothing kernel: Wendland C2 or cubic spline (support 2h), quintic spline (support 3h; use it with -sph_hfac 1)", NULL, KernelTypes, (PetscEnum)ph->kernel.type, (PetscEnum *)&ph->kernel.type, NULL));
@@ -56,7 +59,7 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph)
   PetscCall(PetscOptionsReal("-sph_rho0", "Reference density [kg/m^3]", NULL, ph->rho0, &ph->rho0, NULL));
   PetscCall(PetscOptionsReal("-sph_c0", "Reference speed of sound [m/s] (default: 10 sqrt(|g| Hmax))", NULL, ph->c0, &ph->c0, &set));
   PetscCall(PetscOptionsReal("-sph_gamma", "Exponent of the Tait equation of state", NULL, ph->gamma, &ph->gamma, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_gravity", "Body acceleration gx,gy,gz [m/s^2] (default 0,0,-9.81)", NULL, ph->g, &ng, NULL));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_gravity", "Body acceleration gx,gy,gz [m/s^2] (default 0,0,-9.81)", dim, SPACE_POINTS, 1, PETSC_TRUE, ph->g, &ng, &gset));
   PetscCall(PetscOptionsEnum("-sph_dissipation", "Dissipation in the momentum equation: monaghan (artificial viscosity, -sph_alpha, -sph_beta) or riemann (the low-dissipation Riemann solver's, Zhang, Hu & Adams 2017: -sph_riemann_eta)", NULL, DissipationTypes, (PetscEnum)ph->dissipation, (PetscEnum *)&ph->dissipation, NULL));
   PetscCall(PetscOptionsReal("-sph_riemann_eta", "Slope of the Riemann solver's limiter beta = min(eta dU, c) (-sph_dissipation riemann)", NULL, ph->riemann_eta, &ph->riemann_eta, NULL));
   PetscCall(PetscOptionsReal("-sph_shifting", "Particle shifting coefficient A: the fluid moves along -A h U sum_j (1 + R (W_ij/W(dp))^4) V_j grad W_ij besides its velocity, U the largest fluid speed; along the free surface only near it (Sun et al. 2017, Lind et al. 2012) (default 0: off)", NULL, ph->shift_coef, &ph->shift_coef, NULL));
@@ -90,7 +93,7 @@ PetscErrorCode PhysicsSetUp(MPI_Comm comm, Physics *ph, PetscReal h, PetscReal d
   PetscCheck(ph->c0 > 0, comm, SPH_ERR_INPUT, "speed of sound c0 = %g must be positive: set -sph_c0 (with no gravity it has no default)", (double)ph->c0);
   ph->B    = ph->rho0 * ph->c0 * ph->c0 / ph->gamma;
   ph->eta2 = 0.01 * h * h;
-  PetscCall(KernelSetUp(&ph->kernel, ph->kernel.type, h));
+  PetscCall(KernelSetUp(&ph->kernel, ph->kernel.type, h, ph->dim));
   ph->gradient_moment = ph->kernel_gradient == KERNEL_GRADIENT_LATTICE ? KernelLatticeGradientMoment(&ph->kernel, dp) : 1.0;
   ph->kernel.cF /= ph->gradient_moment;
   ph->shift_w0inv = 1.0 / KernelW(&ph->kernel, dp);
@@ -119,12 +122,13 @@ PetscErrorCode PhysicsView(const Physics *ph, PetscReal dp, PetscReal Hmax, Pets
   else PetscCall(PetscViewerASCIIPrintf(viewer, ", laminar viscosity off\n"));
   PetscCall(PetscViewerASCIIPrintf(viewer, "         kernel gradient %s", KernelGradientTypes[ph->kernel_gradient]));
   if (ph->kernel_gradient == KERNEL_GRADIENT_LATTICE) PetscCall(PetscViewerASCIIPrintf(viewer, " (x 1/M, M = %.6g)", (double)ph->gradient_moment));
-  PetscCall(PetscViewerASCIIPrintf(viewer, ", particle mass %s\n", ph->particle_mass == PARTICLE_MASS_DENSITY ? "initial density x dp^3" : "rho0 dp^3"));
+  PetscCall(PetscViewerASCIIPrintf(viewer, ", particle mass %s dp^%" PetscInt_FMT "%s\n", ph->particle_mass == PARTICLE_MASS_DENSITY ? "initial density x" : "rho0", ph->dim, ph->dim == 2 ? " (per unit width)" : ""));
   if (ph->shift_coef > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         particle shifting A %g, R %g\n", (double)ph->shift_coef, (double)ph->shift_R));
-  PetscCall(KernelLatticeStiffness(&ph->kernel, dp, &stiff, q));
+  PetscCall(KernelLatticeStiffness(&ph->kernel, dp, PHYSICS_LATTICE_QMIN, &stiff, q));
   const PetscReal gmag = std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]);
-  const PetscReal rate = std::sqrt(2 * gmag * Hmax * dp * dp * dp * PetscMax(-stiff, 0.0)); // at p = rho0 |g| Hmax
-  if (stiff >= 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: stable under pressure at h = %.3g dp (least stiffness %.3g/dp^5)\n", (double)(ph->kernel.h / dp), (double)(stiff * std::pow(dp, 5))));
-  else PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: UNSTABLE under pressure at h = %.3g dp (mode q = (%.2f, %.2f, %.2f) pi/dp, stiffness %.3g/dp^5, growth up to %.3g 1/s at rho0 |g| Hmax): water at rest will not stay at rest; docs/model.md, Lattice stability (-sph_kernel wendland -sph_hfac 1.4 is stable)\n", (double)(ph->kernel.h / dp), (double)q[0], (double)q[1], (double)q[2], (double)(stiff * std::pow(dp, 5)), (double)rate));
+  const PetscReal rate = std::sqrt(2 * gmag * Hmax * std::pow(dp, ph->dim) * PetscMax(-stiff, 0.0)); // at p = rho0 |g| Hmax
+  const PetscInt  e    = ph->dim + 2; // the stiffness is in 1/m^(d+2)
+  if (stiff >= 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: stable under pressure at h = %.3g dp (least stiffness %.3g/dp^%" PetscInt_FMT ")\n", (double)(ph->kernel.h / dp), (double)(stiff * std::pow(dp, e)), e));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "         lattice: UNSTABLE under pressure at h = %.3g dp (mode q = (%.2f, %.2f, %.2f) pi/dp, stiffness %.3g/dp^%" PetscInt_FMT ", growth up to %.3g 1/s at rho0 |g| Hmax): water at rest will not stay at rest; docs/model.md, Lattice stability (-sph_kernel wendland -sph_hfac 1.4 is stable)\n", (double)(ph->kernel.h / dp), (double)q[0], (double)q[1], (double)q[2], (double)(stiff * std::pow(dp, e)), e, (double)rate));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -7,16 +7,19 @@
 #include <string>
 #include "sph/errors.h"
 #include "sph/log.h"
+#include "sph/space.h"
 
 const char *const HeightMethods[]   = {"kernel", "particle", "HeightMethod", "HEIGHT_", NULL};
 const char *const PressureMethods[] = {"shepard", "wall", "PressureMethod", "PRESSURE_", NULL};
 
-// Column name of a gauge: prefix and its coordinates, e.g. h_0.5_0.03 (no commas).
-static std::string GaugeName(const char *prefix, const PetscReal *x, PetscInt dim)
+// Column name of a gauge: prefix and its n coordinates as given, e.g. h_0.5_0.03 (no commas;
+// in 2D without y: skip_y).
+static std::string GaugeName(const char *prefix, const PetscReal *x, PetscInt n, bool skip_y)
 {
   std::string s = prefix;
   char        buf[64];
-  for (PetscInt d = 0; d < dim; d++) {
+  for (PetscInt d = 0; d < n; d++) {
+    if (skip_y && d == 1) continue;
     std::snprintf(buf, sizeof(buf), "_%g", (double)x[d]);
     s += buf;
   }
@@ -25,7 +28,7 @@ static std::string GaugeName(const char *prefix, const PetscReal *x, PetscInt di
 
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const char *dir, Probes *pr)
 {
-  PetscInt  nh = 2 * PROBES_MAX_GAUGES, np = 3 * PROBES_MAX_GAUGES, nl = 2;
+  PetscInt  nh, np, nl;
   PetscBool seth, setp, setl;
 
   PetscFunctionBeginUser;
@@ -44,20 +47,19 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const Geometry *geo, const ch
   PetscCall(PetscOptionsReal("-sph_front_floor", "z of the floor [m] (default: the fluid's zmin)", NULL, pr->floor_z, &pr->floor_z, NULL));
   PetscCall(PetscOptionsReal("-sph_front_band", "Fluid below floor + band counts for the front [m] (default: 3 dp)", NULL, pr->band, &pr->band, NULL));
   PetscCall(PetscOptionsReal("-sph_probe_interval", "Time between probe samples [s]", NULL, pr->interval, &pr->interval, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_gauge_height", "Free-surface height gauges x1,y1,x2,y2,... [m], written to <output dir>/gauge_height.csv (default: none)", NULL, pr->height_xy, &nh, &seth));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_gauge_height", "Free-surface height gauges x1,y1,x2,y2,... [m], written to <output dir>/gauge_height.csv (default: none)", geo->dim, SPACE_HPOINTS, PROBES_MAX_GAUGES, PETSC_FALSE, pr->height_xy, &nh, &seth));
   PetscCall(PetscOptionsEnum("-sph_gauge_height_method", "Surface height: kernel (where the kernel-interpolated fluid fraction on the vertical crosses 1/2) or particle (highest fluid particle within -sph_gauge_radius, + dp/2)", NULL, HeightMethods, (PetscEnum)pr->height_method, (PetscEnum *)&pr->height_method, NULL));
   PetscCall(PetscOptionsReal("-sph_gauge_radius", "Horizontal radius of the particle height gauge [m] (default: dp)", NULL, pr->height_radius, &pr->height_radius, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_gauge_pressure", "Pressure gauges x1,y1,z1,x2,y2,z2,... [m], written to <output dir>/gauge_pressure.csv (default: none)", NULL, pr->pressure_xyz, &np, &setp));
+  PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_gauge_pressure", "Pressure gauges x1,y1,z1,x2,y2,z2,... [m], written to <output dir>/gauge_pressure.csv (default: none)", geo->dim, SPACE_POINTS, PROBES_MAX_GAUGES, PETSC_FALSE, pr->pressure_xyz, &np, &setp));
   PetscCall(PetscOptionsEnum("-sph_gauge_pressure_method", "Gauge pressure: shepard (interpolated from the fluid particles) or wall (averaged over the wall particles in reach, whose pressure mDBC extrapolates from the fluid: -sph_boundary mdbc)", NULL, PressureMethods, (PetscEnum)pr->pressure_method, (PetscEnum *)&pr->pressure_method, NULL));
   PetscCall(PetscOptionsBool("-sph_energy", "Write the fluid's energies, centre of mass and angular momentum to <output dir>/energy.csv", NULL, pr->energy, &pr->energy, NULL));
-  PetscCall(PetscOptionsRealArray("-sph_energy_lz_axis", "x,y of the vertical axis of the angular momentum Lz in energy.csv [m] (default 0,0)", NULL, pr->lz_axis, &nl, &setl));
+  if (geo->dim == 3) PetscCall(SpaceOptionsArray(PetscOptionsObject, "-sph_energy_lz_axis", "x,y of the vertical axis of the angular momentum Lz in energy.csv [m] (default 0,0)", geo->dim, SPACE_HPOINTS, 1, PETSC_TRUE, pr->lz_axis, &nl, &setl));
   PetscOptionsEnd();
-  PetscCheck(!seth || nh % 2 == 0, comm, SPH_ERR_INPUT, "-sph_gauge_height takes x,y pairs (at most %d), got %" PetscInt_FMT " values", PROBES_MAX_GAUGES, nh);
-  PetscCheck(!setp || np % 3 == 0, comm, SPH_ERR_INPUT, "-sph_gauge_pressure takes x,y,z triples (at most %d), got %" PetscInt_FMT " values", PROBES_MAX_GAUGES, np);
-  PetscCheck(!setl || nl == 2, comm, SPH_ERR_INPUT, "-sph_energy_lz_axis takes 2 values x,y, got %" PetscInt_FMT, nl);
+  PetscCall(SpaceCheckNot2D(comm, geo->dim, NULL, "-sph_energy_lz_axis", "Lz, about a vertical axis, is 0 in the x-z plane"));
   PetscCheck(pr->height_radius > 0, comm, SPH_ERR_INPUT, "-sph_gauge_radius %g must be positive", (double)pr->height_radius);
-  pr->nheight   = seth ? nh / 2 : 0;
-  pr->npressure = setp ? np / 3 : 0;
+  pr->dim       = geo->dim;
+  pr->nheight   = nh;
+  pr->npressure = np;
   PetscCall(PetscStrncpy(pr->dir, dir, sizeof(pr->dir)));
   if (pr->nheight && pr->height_method == HEIGHT_KERNEL) {
     // The vertical from the bottom of every particle to the top of the default domain (the
@@ -82,14 +84,14 @@ PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
   }
   if (pr->nheight) {
     std::string h = "step,time";
-    for (PetscInt g = 0; g < pr->nheight; g++) h += "," + GaugeName("h", &pr->height_xy[2 * g], 2);
+    for (PetscInt g = 0; g < pr->nheight; g++) h += "," + GaugeName("h", &pr->height_xy[2 * g], 2, pr->dim == 2);
     PetscCall(PetscSNPrintf(file, sizeof(file), "%s/gauge_height.csv", pr->dir));
     PetscCall(CsvOpen(comm, &pr->f_height, file, h.c_str(), restart_step));
     PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " surface-height gauge(s) (%s method) -> %s\n", pr->nheight, HeightMethods[pr->height_method], file));
   }
   if (pr->npressure) {
     std::string h = "step,time";
-    for (PetscInt g = 0; g < pr->npressure; g++) h += "," + GaugeName("p", &pr->pressure_xyz[3 * g], 3);
+    for (PetscInt g = 0; g < pr->npressure; g++) h += "," + GaugeName("p", &pr->pressure_xyz[3 * g], 3, pr->dim == 2);
     PetscCall(PetscSNPrintf(file, sizeof(file), "%s/gauge_pressure.csv", pr->dir));
     PetscCall(CsvOpen(comm, &pr->f_pressure, file, h.c_str(), restart_step));
     PetscCall(PetscPrintf(comm, "probes: %" PetscInt_FMT " pressure gauge(s) -> %s\n", pr->npressure, file));

@@ -13,8 +13,9 @@
 const char *const GeometryShapes[]     = {"box", "cylinder", "sphere", "bathymetry", "GeometryShape", "SHAPE_", NULL};
 const char *const BathymetryProfiles[] = {"flat", "slope", "step", "file", "BathymetryProfile", "PROFILE_", NULL};
 
-// Parses a bathymetry file (format in geometry.h). Returns "" or what is wrong, with the line.
-static std::string ParseBathymetry(const char *path, PetscInt n[2], PetscReal grid[4], std::vector<PetscReal> &h)
+// Parses a bathymetry file (format in geometry.h; in 2D one row, ny = 1). Returns "" or what is
+// wrong, with the line.
+static std::string ParseBathymetry(const char *path, PetscInt dim, PetscInt n[2], PetscReal grid[4], std::vector<PetscReal> &h)
 {
   std::ifstream in(path);
   if (!in) return std::string("cannot read bathymetry file ") + path + ": " + std::strerror(errno);
@@ -36,7 +37,9 @@ static std::string ParseBathymetry(const char *path, PetscInt n[2], PetscReal gr
     if (!header) {
       if (vals.size() != 6) return where + "the header 'nx ny x0 y0 dx dy' has " + std::to_string(vals.size()) + " values, expected 6";
       for (PetscInt d = 0; d < 2; d++) {
-        if (vals[d] != std::floor(vals[d]) || vals[d] < 2) {
+        if (d == 1 && dim == 2) {
+          if (vals[1] != 1) return where + "ny must be 1 with -sph_dim 2 (one row of heights along x)";
+        } else if (vals[d] != std::floor(vals[d]) || vals[d] < 2) {
           char num[32];
           std::snprintf(num, sizeof(num), "%g", vals[d]);
           return where + (d ? "ny " : "nx ") + num + " must be an integer of at least 2";
@@ -58,7 +61,7 @@ static std::string ParseBathymetry(const char *path, PetscInt n[2], PetscReal gr
   return "";
 }
 
-PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], Bathymetry *bed)
+PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], PetscInt dim, Bathymetry *bed)
 {
   PetscMPIInt            rank;
   PetscInt               n[2] = {0, 0};
@@ -69,7 +72,7 @@ PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], Bathymetry *bed)
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) err = ParseBathymetry(bed->file, n, grid, h);
+  if (rank == 0) err = ParseBathymetry(bed->file, dim, n, grid, h);
   len = (int)err.size();
   PetscCallMPI(MPI_Bcast(&len, 1, MPI_INT, 0, comm));
   err.resize(len);
@@ -99,8 +102,12 @@ PetscReal BathymetryHeight(const Bathymetry *b, PetscReal x, PetscReal y)
   case PROFILE_STEP:
     return x >= b->step_x ? b->z0 + b->step_height : b->z0;
   case PROFILE_FILE: {
-    // Bilinear in the grid cell holding (x, y); the region lies inside the grid.
+    // Bilinear in the grid cell holding (x, y); the region lies inside the grid. One row (2D): linear in x.
     const PetscReal u = (x - b->x0) / b->dx, w = (y - b->y0) / b->dy;
+    if (b->ny == 1) {
+      const PetscInt i = PetscMin(PetscMax((PetscInt)std::floor(u), 0), b->nx - 2);
+      return (1 - (u - i)) * b->height[i] + (u - i) * b->height[i + 1];
+    }
     const PetscInt  i = PetscMin(PetscMax((PetscInt)std::floor(u), 0), b->nx - 2), j = PetscMin(PetscMax((PetscInt)std::floor(w), 0), b->ny - 2);
     const PetscReal fu = u - i, fw = w - j, *h = b->height + j * b->nx + i;
     return (1 - fw) * ((1 - fu) * h[0] + fu * h[1]) + fw * ((1 - fu) * h[b->nx] + fu * h[b->nx + 1]);
@@ -229,7 +236,12 @@ void ShapeNearestSurfacePoint(const Shape *o, PetscReal dp, const PetscBool peri
     }
     const PetscReal rad = std::sqrt(rad2);
     PetscReal       a = along, scale = 1; // q = centre + a axis + scale rr
-    if (o->hollow) {
+    bool            ends = true;          // its ends are seams along a seam axis (2D: y)
+    for (PetscInt d = 0; d < 3; d++)
+      if (periodic[d] && std::fabs(o->axis[d]) == 1) ends = false;
+    if (!ends) {
+      if (rad > 0) scale = o->radius / rad;
+    } else if (o->hollow) {
       a = PetscMin(PetscMax(along, 0), o->length);
       if (rad > o->radius) scale = o->radius / rad;
     } else {

@@ -82,10 +82,12 @@ static PetscErrorCode SimReadOptions(Sim *sim)
   PetscBool threads_set;
 
   PetscFunctionBeginUser;
+  PetscInt dim;
+  PetscCall(SpaceSetFromOptions(sim->comm, &dim));
   sim->hfac       = 1.4;
   sim->cell_split = 1;
   PetscOptionsBegin(sim->comm, NULL, "SPH options", NULL);
-  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp (sph prints whether the particle lattice is stable under pressure at this h/dp: Wendland C2 at 1.4 is, the cubic spline at 1.2 is not)", NULL, sim->hfac, &sim->hfac, NULL));
+  PetscCall(PetscOptionsReal("-sph_hfac", "Smoothing length h in units of dp (sph prints whether the particle lattice is stable under pressure at this h/dp: Wendland C2 at 1.4 is, in 3D and 2D, the cubic spline at 1.2 in 3D is not)", NULL, sim->hfac, &sim->hfac, NULL));
   PetscCall(PetscOptionsInt("-sph_cell_split", "Neighbour search: sub-cells per cell along each axis (fewer candidates per particle)", NULL, sim->cell_split, &sim->cell_split, NULL));
   PetscCall(PetscOptionsInt("-sph_threads", "OpenMP threads per rank for the pair loop (default: OMP_NUM_THREADS, else all cores on 1 rank and 1 per rank on several)", NULL, threads, &threads, &threads_set));
   PetscCall(PetscOptionsReal("-sph_skin", "Halo skin in units of h: halo width = kernel support + skin; neighbours are rebuilt once a particle moved skin/2", NULL, skin, &skin, NULL));
@@ -105,7 +107,7 @@ static PetscErrorCode SimReadOptions(Sim *sim)
 #else
   PetscCheck(!threads_set || threads == 1, sim->comm, SPH_ERR_INPUT, "-sph_threads %" PetscInt_FMT ": sph was built without OpenMP", threads);
 #endif
-  PetscCall(GeometrySetFromOptions(sim->comm, &sim->geo));
+  PetscCall(GeometrySetFromOptions(sim->comm, dim, &sim->geo));
   sim->h    = sim->hfac * sim->geo.dp;
   sim->skin = skin * sim->h;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -151,11 +153,11 @@ static PetscErrorCode SimSetFromOptions(Sim *sim)
 
   PetscFunctionBeginUser;
   PetscCall(SimReadOptions(sim));
-  PetscCall(PhysicsSetFromOptions(sim->comm, &sim->ph));
+  PetscCall(PhysicsSetFromOptions(sim->comm, sim->geo.dim, &sim->ph));
   PetscCall(PhysicsSetUp(sim->comm, &sim->ph, sim->h, sim->geo.dp, sim->geo.Hmax));
   PetscCall(BoundarySetFromOptions(sim->comm, &sim->bnd));
   PetscCall(InOutSetFromOptions(sim->comm, &sim->geo, sim->ph.kernel.support, &sim->io));
-  PetscCall(DomainSetFromOptions(sim->comm, &sim->dom));
+  PetscCall(DomainSetFromOptions(sim->comm, sim->geo.dim, &sim->dom));
   PetscCall(SimDomainBox(sim, box));
   PetscCall(DomainCreate(sim->comm, box, box + 3, sim->ph.kernel.support, &sim->dom));
   PetscCall(BodyForceSetFromOptions(sim->comm, &sim->ph, &sim->bf));

@@ -4,7 +4,7 @@ target_link_libraries(test_geometry PRIVATE sphcore)
 
 # Shapes against their volumes, overlaps, bed files, the default dam break: on 1 and 3 ranks.
 foreach(np 1 3)
-  foreach(case shapes overlap bedfile default)
+  foreach(case shapes shapes2d overlap bedfile default)
     sph_mpi_test(geometry_${case}_np${np} ${np} $<TARGET_FILE:test_geometry> -test_case ${case})
   endforeach()
 endforeach()
@@ -21,6 +21,7 @@ set(GEO_D ${CMAKE_CURRENT_BINARY_DIR})
 file(WRITE ${GEO_D}/bed_short_row.txt "# nx ny x0 y0 dx dy\n3 2 0 0 0.1 0.1\n0 0 0\n0 0\n")
 file(WRITE ${GEO_D}/bed_not_a_number.txt "3 2 0 0 0.1 0.1\n0 0 0\n0 x1 0\n")
 file(WRITE ${GEO_D}/bed_nx1.txt "1 2 0 0 0.1 0.1\n0\n0\n")
+file(WRITE ${GEO_D}/bed_2d_two_rows.txt "3 2 0 0 0.1 0.1\n0 0 0\n0 0 0\n")
 set(WATER -sph_dp 0.01 -water_shape box -water_kind fluid -water_box 0,0,0.1,0.1,0.1,0.2)
 set(BED ${WATER} -sph_objects water,bed -bed_shape bathymetry -bed_profile file)
 sph_geometry_error(unknown_shape "object ball: unknown -ball_shape cone" ${WATER} -sph_objects water,ball -ball_shape cone)
@@ -42,3 +43,5 @@ add_test(NAME geometry_error_outside_domain COMMAND ${SPH_PYTHON} ${CMAKE_CURREN
 add_test(NAME geometry_inside_domain COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "every object lies inside -sph_domain"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:test_geometry> -test_case domain ${FAR} -sph_domain -0.1,-0.1,-0.1,1.2,1.2,1.2 ${SPH_OPTS})
 set_tests_properties(geometry_error_outside_domain geometry_inside_domain PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+# In 2D a bed file is one row along x.
+sph_geometry_error(bed_2d_two_rows "ny must be 1 with -sph_dim 2" -sph_dim 2 -sph_dp 0.01 -sph_objects water,bed -water_shape box -water_kind fluid -water_box 0,0.1,0.1,0.2 -bed_shape bathymetry -bed_profile file -bed_file ${GEO_D}/bed_2d_two_rows.txt)

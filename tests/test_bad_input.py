@@ -15,6 +15,10 @@ import shutil
 import subprocess
 import sys
 
+# The small case in 2D, and with its objects listed (so that others can join them).
+D2 = ["-sph_dim", "2", "-column_box", "0,0,0.2,0.06"]
+D2OBJ = D2 + ["-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0.3429,0.142875", "-column_shape", "box", "-column_kind", "fluid"]
+
 # (what, extra options, regular expression the message must match)
 TABLE = [
     ("misspelt option", ["-sph_dpp", "0.01"], r"unknown option -sph_dpp 0.01"),
@@ -31,8 +35,8 @@ TABLE = [
     ("theta out of range", ["-sph_rk_theta", "0.2"], r"-sph_rk_theta 0.2 must be in \[0.5, 1\]"),
     ("Verlet first-order step interval", ["-ts_type", "sphverlet", "-sph_verlet_steps", "0"], r"-sph_verlet_steps 0 must be at least 1"),
     ("zero skin", ["-sph_skin", "0"], r"-sph_skin 0\.? must be positive"),
-    ("domain with 3 values", ["-sph_domain", "0,0,0"], r"-sph_domain takes 6 values, got 3"),
-    ("damping zone with 3 values", ["-sph_damping_zone", "0,0,0"], r"-sph_damping_zone takes 6 values x0,y0,z0,x1,y1,z1, got 3"),
+    ("domain with 3 values", ["-sph_domain", "0,0,0"], r"-sph_domain takes xmin,ymin,zmin,xmax,ymax,zmax \(6 values\), got 3 values"),
+    ("damping zone with 3 values", ["-sph_damping_zone", "0,0,0"], r"-sph_damping_zone takes exactly 2 of x,y,z \(3 values each\), got 3 values"),
     ("damping zone of no length", ["-sph_damping_zone", "1,0,0,1,0,0"], r"-sph_damping_zone: its start \(1\.?, 0\.?, 0\.?\) and end must differ"),
     ("damping rate without a zone", ["-sph_damping_rate", "5"], r"-sph_damping_rate 5\.? is given without -sph_damping_zone"),
     ("negative damping rate", ["-sph_damping_zone", "0,0,0,1,0,0", "-sph_damping_rate", "-1"], r"-sph_damping_rate -1\.? must not be negative"),
@@ -47,7 +51,7 @@ TABLE = [
     ("zero speed limit", ["-sph_max_speed", "0"], r"-sph_max_speed 0\.? must be positive"),
     ("negative monitor interval", ["-sph_monitor", "-1"], r"-sph_monitor -1\.? must not be negative"),
     ("force on a fluid object", ["-column_force", "true"], r"object column: -column_force true: forces are measured on wall objects"),
-    ("force point of 2 values", ["-tank_force", "true", "-tank_force_point", "0,0"], r"object tank: -tank_force_point takes 3 comma-separated values, got 2"),
+    ("force point of 2 values", ["-tank_force", "true", "-tank_force_point", "0,0"], r"object tank: -tank_force_point takes x,y,z \(3 values\), got 2 values"),
     ("force point without force", ["-tank_force_point", "0,0,0"], r"object tank: -tank_force_point is given without -tank_force true"),
     ("wall gauges without mdbc", ["-sph_boundary", "dbc", "-sph_gauge_pressure", "0.1,0.01,0.01", "-sph_gauge_pressure_method", "wall"], r"-sph_gauge_pressure_method wall needs -sph_boundary mdbc"),
     ("unknown dissipation", ["-sph_dissipation", "sticky"], r"sticky"),
@@ -55,6 +59,14 @@ TABLE = [
     ("unknown particle mass", ["-sph_particle_mass", "heavy"], r"heavy for -sph_particle_mass"),
     ("Riemann limiter slope zero", ["-sph_riemann_eta", "0"], r"-sph_riemann_eta 0\.? must be positive"),
     ("negative shifting coefficient", ["-sph_shifting", "-1"], r"-sph_shifting -1\.? must not be negative"),
+    ("dimension 4", ["-sph_dim", "4"], r"-sph_dim 4: the dimension is 2 or 3"),
+    ("a y extent in 2D", ["-sph_dim", "2"], r"object column: -column_box takes xmin,zmin,xmax,zmax \(4 values with -sph_dim 2: y is left out\), got 6 values"),
+    ("periodic along y in 2D", D2 + ["-sph_periodic", "y"], r"-sph_periodic y: with -sph_dim 2 there is no y direction"),
+    ("a gauge with y in 2D", D2 + ["-sph_gauge_pressure", "0.1,0.01,0.01"], r"-sph_gauge_pressure takes 1 to 64 of x,z \(2 values each with -sph_dim 2: y is left out\), got 3 values"),
+    ("Lz axis in 2D", D2 + ["-sph_energy_lz_axis", "0,0"], r"-sph_energy_lz_axis is not an option with -sph_dim 2"),
+    ("a sphere in 2D", D2OBJ + ["-sph_objects", "tank,column,ball", "-ball_shape", "sphere", "-ball_kind", "wall", "-ball_center", "0.25,0.02", "-ball_radius", "0.01"], r"object ball: -ball_shape sphere has no 2D form"),
+    ("a cylinder's length in 2D", D2OBJ + ["-sph_objects", "tank,column,post", "-post_shape", "cylinder", "-post_kind", "wall", "-post_center", "0.25,0.02", "-post_radius", "0.01", "-post_length", "0.1"], r"-post_length is not an option with -sph_dim 2"),
+    ("a rotation axis in 2D", D2OBJ + ["-sph_objects", "tank,column,flap", "-flap_shape", "box", "-flap_kind", "wall", "-flap_box", "0.3,0.0,0.31,0.05", "-flap_motion", "rotation", "-flap_center", "0.3,0", "-flap_omega", "1", "-flap_axis", "0,1,0"], r"-flap_axis is not an option with -sph_dim 2"),
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
 ]
 

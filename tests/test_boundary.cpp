@@ -77,13 +77,13 @@ int main(int argc, char **argv)
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   Domain dom;
-  PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, &dom));
+  PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, 3, &dom));
   PetscCall(DomainCreate(PETSC_COMM_WORLD, lo, hi, 3 * dp, &dom));
   for (PetscInt kt = 0; kt < 3; kt++) {
     Physics ph;
     PetscCall(PetscMemzero(&ph, sizeof(ph)));
     ph.rho0 = a;
-    PetscCall(KernelSetUp(&ph.kernel, (KernelType)kt, (kt == KERNEL_QUINTIC ? 1.0 : 1.2) * dp));
+    PetscCall(KernelSetUp(&ph.kernel, (KernelType)kt, (kt == KERNEL_QUINTIC ? 1.0 : 1.2) * dp, 3));
     CellList cl;
     PetscCall(CellListCreate(&dom, 1, 1, &cl));
     Sorted so;
@@ -160,7 +160,7 @@ int main(int argc, char **argv)
                                            "-sp_shape sphere -sp_kind wall -sp_center 9,0.5,0.5 -sp_radius 0.5 -bed_shape bathymetry -bed_region 11,0,13,1 -bed_profile slope -bed_z0 0 -bed_slope_start 11 -bed_slope_angle 30 "
                                            "-water_shape box -water_kind fluid -water_box 0.2,0.2,0.2,0.8,0.8,0.8"));
   Geometry geo;
-  PetscCall(GeometrySetFromOptions(PETSC_COMM_WORLD, &geo));
+  PetscCall(GeometrySetFromOptions(PETSC_COMM_WORLD, 3, &geo));
   const PetscReal s30 = 0.5, c30 = std::sqrt(3.0) / 2, zb = 2 * std::tan(PETSC_PI / 6) - 0.1; // a bed point 0.1 below the slope at x = 13
   const PetscBool none[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE}, per_y[3] = {PETSC_FALSE, PETSC_TRUE, PETSC_FALSE};
   // Last two: periodic along y, a box's y faces are seams; the solid box's point next to one

@@ -2,6 +2,8 @@
 //   shapes   every shape (solid/hollow box, cylinder, sphere; bathymetry flat/slope/step) makes
 //            N particles with |N dp^3 - V| <= A dp (V, A: the volume and surface area of what
 //            it fills), global ids 0..N-1 each once, on any rank count;
+//   shapes2d the same in 2D (-sph_dim 2: rectangles, circles, beds z(x)): |N dp^2 - A| <= P dp
+//            (A, P: the area and perimeter), every particle at y = 0;
 //   overlap  a fluid box overlapping a solid sphere, a hollow tank and a slope bed: no fluid
 //            particle within dp/2 of a wall particle, walls carved sites out of the fluid, and
 //            the particles (by global id) equal those made on rank 0 alone;
@@ -64,7 +66,9 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
   PetscCall(PetscOptionsCreate(&o));
   PetscCall(PetscOptionsInsertString(o, opts.c_str()));
   PetscCall(PetscOptionsPush(o));
-  PetscCall(GeometrySetFromOptions(comm, geo));
+  PetscInt dim;
+  PetscCall(SpaceSetFromOptions(comm, &dim));
+  PetscCall(GeometrySetFromOptions(comm, dim, geo));
   // The particles need only the density's EOS: water, c0 = 10 m/s.
   PetscCall(PetscMemzero(&ph, sizeof(ph)));
   ph.rho0 = 1000;
@@ -77,7 +81,7 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
     lo[d] = geo->bbox[d] - geo->dp;
     hi[d] = geo->bbox[d + 3] + geo->dp;
   }
-  PetscCall(DomainSetFromOptions(comm, &dom));
+  PetscCall(DomainSetFromOptions(comm, dim, &dom));
   PetscCall(DomainCreate(comm, lo, hi, 2.4 * geo->dp, &dom));
   PetscCall(ParticlesCreate(comm, &sw));
   PetscCall(GeometryCreateParticles(geo, &ph, &dom, sw));
@@ -204,6 +208,63 @@ static PetscErrorCode TestShapes(MPI_Comm comm)
     const double err = std::fabs(N * dp * dp * dp - c.V), tol = c.A * dp;
     PetscCall(PetscPrintf(comm, "%s: N = %" PetscInt64_FMT ", N dp^3 = %.6g, V = %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g\n", c.what, N, N * dp * dp * dp, c.V, err, tol));
     PetscCall(Check(comm, !all.empty() && err <= tol, "count within one lattice layer of the volume"));
+    PetscCall(Check(comm, IdsComplete(&geo, all) && N == geo.obj[0].count, "global ids 0..N-1 once each, counts agree with GeometrySetFromOptions"));
+    PetscCall(GeometryDestroy(&geo));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TestShapes2D(MPI_Comm comm)
+{
+  const double dp = 0.01, pi = PETSC_PI, t = 3 * dp;
+  struct Case {
+    const char *what;
+    std::string opts;
+    double      A, P;
+  };
+  std::vector<Case> cases;
+  const std::string D = "-sph_dim 2 -sph_dp 0.01 -sph_objects s,f ";
+  auto fluid = [](const char *c) { return std::string(" -f_shape cylinder -f_kind fluid -f_radius 0.02 -f_center ") + c; };
+  cases.push_back({"solid rectangle (fluid)", "-sph_dim 2 -sph_dp 0.01 -sph_objects s -s_shape box -s_kind fluid -s_box 0.003,0.001,0.2047,0.1521", 0.2017 * 0.1511, 2 * (0.2017 + 0.1511)});
+  for (int lid = 0; lid < 2; lid++) { // hollow rectangle: inner 0.2 x 0.15, 3 layers
+    const double a = 0.2, c = 0.15, C = c + (lid ? 2 : 1) * t, A = (a + 2 * t) * C - a * c;
+    const double P = 2 * (a + 2 * t) + 2 * C - (lid ? 0 : a + 2 * t) + 2 * (a + c) - (lid ? 0 : a) + (lid ? 0 : 2 * t);
+    cases.push_back({lid ? "hollow rectangle with lid (wall)" : "hollow rectangle, open top (wall)", D + "-s_shape box -s_kind wall -s_hollow true -s_box 0,0,0.2,0.15 -s_lid " + (lid ? "true" : "false") + fluid("0.1,0.07"), A, P});
+  }
+  cases.push_back({"circle (fluid cylinder)", "-sph_dim 2 -sph_dp 0.01 -sph_objects s -s_shape cylinder -s_kind fluid -s_center 0.101,0.102 -s_radius 0.083", pi * 0.083 * 0.083, 2 * pi * 0.083});
+  cases.push_back({"ring, 3 layers (hollow wall cylinder)", D + "-s_shape cylinder -s_kind wall -s_hollow true -s_center 0,0 -s_radius 0.1" + fluid("0,0"), pi * (0.13 * 0.13 - 0.1 * 0.1), 2 * pi * (0.13 + 0.1)});
+  { // beds z(x) over [0, 0.3], 3 layers: A = lx t, P = 2 (surface length) + 2 t
+    const double lx = 0.3, th = 20 * pi / 180;
+    const std::string bed = D + "-s_shape bathymetry -s_region 0,0.3 ";
+    cases.push_back({"bed z(x) flat", bed + "-s_profile flat -s_z0 0.05" + fluid("0.15,0.15"), lx * t, 2 * lx + 2 * t});
+    cases.push_back({"bed z(x) slope, 20 degrees from x = 0.1", bed + "-s_profile slope -s_z0 0.02 -s_slope_start 0.1 -s_slope_angle 20" + fluid("0.05,0.2"), lx * t, 2 * (0.1 + 0.2 / std::cos(th)) + 2 * t});
+    cases.push_back({"bed z(x) step of 0.05 at x = 0.15", bed + "-s_profile step -s_z0 0 -s_step_x 0.15 -s_step_height 0.05" + fluid("0.05,0.2"), lx * t, 2 * (lx + 0.05) + 2 * t});
+    // A file of one row (ny = 1): the flat bed at z = 0.05 sampled every 0.1 m.
+    PetscMPIInt rank;
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    if (!rank) {
+      std::FILE *fp = std::fopen("bed_2d_row.txt", "w");
+      PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write bed_2d_row.txt");
+      std::fprintf(fp, "# nx ny x0 y0 dx dy\n4 1 0 0 0.1 1\n0.05 0.05 0.05 0.05\n");
+      std::fclose(fp);
+    }
+    PetscCallMPI(MPI_Barrier(comm));
+    cases.push_back({"bed z(x) from a file of one row", bed + "-s_profile file -s_file bed_2d_row.txt" + fluid("0.15,0.15"), lx * t, 2 * lx + 2 * t});
+  }
+  for (const Case &c : cases) {
+    Geometry    geo;
+    ParticleMap all;
+    PetscCall(BuildCase(comm, c.opts, &geo, all));
+    PetscInt64 N = 0;
+    bool       plane = true;
+    for (const auto &p : all) {
+      N += p.second.group == 0;
+      plane = plane && p.second.x[1] == 0 && p.second.x0[1] == 0;
+    }
+    const double err = std::fabs(N * dp * dp - c.A), tol = c.P * dp;
+    PetscCall(PetscPrintf(comm, "%s: N = %" PetscInt64_FMT ", N dp^2 = %.6g, A = %.6g m^2, |N dp^2 - A| = %.3g <= P dp = %.3g\n", c.what, N, N * dp * dp, c.A, err, tol));
+    PetscCall(Check(comm, !all.empty() && err <= tol, "count within one lattice layer of the area"));
+    PetscCall(Check(comm, plane, "every particle at y = 0"));
     PetscCall(Check(comm, IdsComplete(&geo, all) && N == geo.obj[0].count, "global ids 0..N-1 once each, counts agree with GeometrySetFromOptions"));
     PetscCall(GeometryDestroy(&geo));
   }
@@ -352,18 +413,18 @@ static PetscErrorCode TestDefault(MPI_Comm comm)
 }
 
 // One law from options (prefix p_): the checks listed at the top, over three periods.
-static PetscErrorCode TestMotionLaw(const char *what, const std::string &opts)
+static PetscErrorCode TestMotionLaw(const char *what, const std::string &opts, PetscInt dim)
 {
   PetscOptions    o;
   Motion          mo;
-  const PetscReal x0[3] = {0.3, -0.2, 0.45}, h = 1e-5;
+  const PetscReal x0[3] = {0.3, dim == 3 ? -0.2 : 0, 0.45}, h = 1e-5;
   PetscReal       x[3], v[3], a[3], xp[3], vp[3], ap[3], xm[3], vm[3], am[3];
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsCreate(&o));
   PetscCall(PetscOptionsInsertString(o, opts.c_str()));
   PetscCall(PetscOptionsPush(o));
-  PetscCall(MotionSetFromOptions(PETSC_COMM_SELF, "p_", &mo));
+  PetscCall(MotionSetFromOptions(PETSC_COMM_SELF, "p_", dim, &mo));
   PetscCall(PetscOptionsPop());
   PetscCall(PetscOptionsDestroy(&o));
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s:\n  ", what));
@@ -381,6 +442,7 @@ static PetscErrorCode TestMotionLaw(const char *what, const std::string &opts)
   PetscReal       ev = 0, ea = 0, vmax = 0, amax = 0, eR = 0, eA = 0;
   const PetscReal *c = mo.center, *k = mo.axis;
   PetscReal        r0[3], R0 = 0, A0 = 0;
+  bool             plane = true; // 2D: x, v and a stay in the x-z plane
   for (PetscInt d = 0; d < 3; d++) r0[d] = x0[d] - c[d];
   for (PetscInt d = 0; d < 3; d++) {
     R0 += r0[d] * r0[d];
@@ -393,6 +455,7 @@ static PetscErrorCode TestMotionLaw(const char *what, const std::string &opts)
     MotionEvaluate(&mo, x0, t, x, v, a);
     MotionEvaluate(&mo, x0, t + h, xp, vp, ap);
     MotionEvaluate(&mo, x0, t - h, xm, vm, am);
+    plane = plane && x[1] == 0 && v[1] == 0 && a[1] == 0;
     PetscReal dv = 0, da = 0, nv = 0, na = 0, R = 0, A = 0;
     for (PetscInt d = 0; d < 3; d++) {
       dv += PetscSqr((xp[d] - xm[d]) / (2 * h) - v[d]);
@@ -419,6 +482,7 @@ static PetscErrorCode TestMotionLaw(const char *what, const std::string &opts)
   PetscCall(Check(PETSC_COMM_SELF, rest, "at rest at x0 before the start; x = x0 at the start (and v = 0 with a ramp)"));
   PetscCall(Check(PETSC_COMM_SELF, vmax > 0 && ev < 1e-6 && ea < 1e-6, "central differences of x give v and of v give a (relative error < 1e-6)"));
   if (mo.ramp > 0) PetscCall(Check(PETSC_COMM_SELF, v_early < 1e-6, "with a ramp the velocity starts from 0"));
+  if (dim == 2) PetscCall(Check(PETSC_COMM_SELF, plane, "in 2D x, v and a stay in the x-z plane (y = 0)"));
   if (mo.type == MOTION_ROTATION || mo.type == MOTION_ROTATION_SINE) {
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  rotation: |x - center| changes by %.2e, the axial component by %.2e (relative)\n", (double)eR, (double)eA));
     PetscCall(Check(PETSC_COMM_SELF, eR < 1e-14 && eA < 1e-14, "rotation keeps |x - center| and the axial component (1e-14)"));
@@ -443,8 +507,33 @@ static PetscErrorCode TestMotion(void)
     {"rotation_sine with a ramp", "-p_motion rotation_sine -p_omega 1.5 -p_period 1.2 -p_phase 0.7 -p_ramp 0.9 -p_start 0.05" + rot},
   };
 
+  // In 2D (points x,z): the plane's laws; rotations about +y, a positive angle turning +z
+  // towards +x.
+  const Law laws2d[] = {
+    {"2D velocity", "-p_motion velocity -p_velocity 0.5,0.1 -p_start 0.2"},
+    {"2D sine", "-p_motion sine -p_direction 1,1 -p_amplitude 0.05 -p_period 0.8 -p_ramp 1.0"},
+    {"2D rotation", "-p_motion rotation -p_omega 2.5 -p_ramp 0.6 -p_center 0.1,-0.3"},
+    {"2D rotation_sine", "-p_motion rotation_sine -p_omega 1.5 -p_period 1.2 -p_phase 0.7 -p_center 0.1,-0.3"},
+  };
+
   PetscFunctionBeginUser;
-  for (const Law &l : laws) PetscCall(TestMotionLaw(l.what, l.opts));
+  for (const Law &l : laws) PetscCall(TestMotionLaw(l.what, l.opts, 3));
+  for (const Law &l : laws2d) PetscCall(TestMotionLaw(l.what, l.opts, 2));
+  { // the sense of a 2D rotation: +z towards +x
+    PetscOptions    o;
+    Motion          mo;
+    const PetscReal x0[3] = {0, 0, 1};
+    PetscReal       x[3], v[3], a[3];
+    PetscCall(PetscOptionsCreate(&o));
+    PetscCall(PetscOptionsInsertString(o, "-p_motion rotation -p_omega 1 -p_center 0,0"));
+    PetscCall(PetscOptionsPush(o));
+    PetscCall(MotionSetFromOptions(PETSC_COMM_SELF, "p_", 2, &mo));
+    PetscCall(PetscOptionsPop());
+    PetscCall(PetscOptionsDestroy(&o));
+    MotionEvaluate(&mo, x0, 0.5 * PETSC_PI, x, v, a);
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "2D rotation by +pi/2 about +y: (0, 0, 1) -> (%.3g, %.3g, %.3g)\n", (double)x[0], (double)x[1], (double)x[2]));
+    PetscCall(Check(PETSC_COMM_SELF, std::fabs(x[0] - 1) < 1e-14 && x[1] == 0 && std::fabs(x[2]) < 1e-14, "a positive 2D rotation turns +z towards +x"));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -459,7 +548,7 @@ static PetscErrorCode TestDomain(MPI_Comm comm)
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-sph_domain", dom, &nd, &set));
   PetscCheck(set && nd == 6, comm, PETSC_ERR_ARG_WRONG, "-test_case domain needs -sph_domain with 6 values");
-  PetscCall(GeometrySetFromOptions(comm, &geo));
+  PetscCall(GeometrySetFromOptions(comm, 3, &geo));
   PetscCall(GeometryCheckDomain(comm, &geo, dom, dom + 3));
   PetscCall(PetscPrintf(comm, "every object lies inside -sph_domain\n"));
   PetscCall(GeometryDestroy(&geo));
@@ -469,7 +558,7 @@ static PetscErrorCode TestDomain(MPI_Comm comm)
 // The test case of -test_case; an error in the case's input is reported as sph reports it.
 static PetscErrorCode RunTest(void)
 {
-  const char *const cases[] = {"shapes", "overlap", "bedfile", "default", "motion", "domain"};
+  const char *const cases[] = {"shapes", "overlap", "bedfile", "default", "motion", "domain", "shapes2d"};
   char              test[32]  = "shapes";
   PetscInt          which;
   PetscBool         found;
@@ -477,7 +566,7 @@ static PetscErrorCode RunTest(void)
   PetscFunctionBeginUser;
   PetscCall(ErrorsSetUp());
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_case", test, sizeof(test), NULL));
-  PetscCall(PetscEListFind(6, cases, test, &which, &found));
+  PetscCall(PetscEListFind(7, cases, test, &which, &found));
   const MPI_Comm comm = PETSC_COMM_WORLD;
   PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -test_case %s", test);
   switch (which) {
@@ -498,6 +587,9 @@ static PetscErrorCode RunTest(void)
     break;
   case 5:
     PetscCall(TestDomain(comm));
+    break;
+  case 6:
+    PetscCall(TestShapes2D(comm));
     break;
   }
   PetscCall(PetscPrintf(comm, "%s\n", failed ? "FAIL" : "all checks passed"));

@@ -31,7 +31,7 @@ int main(int argc, char **argv)
     for (PetscInt d = 0; d < 3; d++) X[3 * i + d] = lo[d] + U01(gen) * (hi[d] - lo[d]);
 
   Domain dom;
-  PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, &dom));
+  PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, 3, &dom));
   PetscCall(DomainCreate(PETSC_COMM_WORLD, lo, hi, radius, &dom));
   DM sw;
   PetscCall(ParticlesCreate(PETSC_COMM_WORLD, &sw));

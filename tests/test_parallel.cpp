@@ -76,6 +76,7 @@ static PetscErrorCode Perturb(Sim *sim)
     std::uniform_real_distribution<double> U(-1, 1);
     for (PetscInt d = 0; d < 3; d++) u[STATE_DOF * i + d] += 0.2 * sim->geo.dp * U(gen);
     for (PetscInt d = 3; d < 6; d++) u[STATE_DOF * i + d] = speed * U(gen);
+    if (sim->geo.dim == 2) u[STATE_DOF * i + 1] = u[STATE_DOF * i + 4] = 0; // in the x-z plane
     u[STATE_DOF * i + 6] *= 1 + 0.01 * U(gen);
   }
   PetscCall(VecRestoreArray(sim->st.U, &u));

@@ -380,7 +380,7 @@ static PetscErrorCode TestLatticeStability(void)
       PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s h = %.1f dp, q = (%.1f, %.1f, %.1f) pi/dp: pair force on the displaced lattice against -(2 m p/rho^2) M e: rel. error %.1e", cs.kernel, (double)cs.hdp, (double)(md[0][0] * dp / PETSC_PI), (double)(md[0][1] * dp / PETSC_PI), (double)(md[0][2] * dp / PETSC_PI), (double)(err / ref)));
       PetscCall(Report((PetscBool)(err < 1e-4 * ref), msg));
     }
-    PetscCall(KernelLatticeStiffness(&ph.kernel, dp, &stiff, qw));
+    PetscCall(KernelLatticeStiffness(&ph.kernel, dp, 0, &stiff, qw));
     PetscCall(PetscSNPrintf(msg, sizeof(msg), "%s h = %.1f dp: least stiffness %+.3g/dp^5 at q = (%.2f, %.2f, %.2f) pi/dp: %s, expected %s", cs.kernel, (double)cs.hdp, (double)(stiff * std::pow(dp, 5)), (double)qw[0], (double)qw[1], (double)qw[2], stiff >= 0 ? "stable" : "unstable", cs.stable ? "stable" : "unstable"));
     PetscCall(Report((PetscBool)((stiff >= 0) == (bool)cs.stable), msg));
   }

@@ -1,6 +1,5 @@
 # Validation of the seed's test cases against theory and experiment (docs/validation.md), at CI
-# size: each run below takes well under a minute on 1-2 ranks, the gravity waves' about 4
-# minutes. Each run is a fixture; its check is tools/validate.py (or tests/check_inside.py),
+# size: each run below takes well under a minute on 1-2 ranks. Each run is a fixture; its check is tools/validate.py (or tests/check_inside.py),
 # which prints every number it compares, the reference (a formula or an experiment) and the
 # tolerance of GitHub issue 4, and draws the comparison into the run's folder. A criterion in a
 # check's --report-only list is a known miss at this size: it is printed as "MISS" but not
@@ -62,15 +61,8 @@ sph_validation_check(validation_still_noise_default "validation_still_fourtakas;
 sph_validation_run(validation_still_periodic_run 2 validation_still_periodic -options_file ${SPH_CASES}/still_water_periodic.opts -sph_output_dir validation_still_periodic)
 sph_validation_check(validation_still_periodic_check validation_still_periodic ${SPH_VALIDATE} still-water validation_still_periodic --depth 0.1 --settle 0.8 --plot validation_still_periodic/still_water.png)
 
-# Gravity waves: the absorbing flume (wave_flume_absorbing.opts) at dp = 0.03, 6 particles over
-# the depth (so H = 0.18 m), the period across 7 dp = 0.21 m; to t = 4.5 s, fitted over two
-# periods. The height meets issue 4's 15 % (0.894 of the transfer function); the phase speed
-# is 6 % fast at this size (1.060; 1.049 at dp = 0.02), a known miss: reported.
-sph_validation_run(validation_waves_run 2 validation_waves -options_file ${SPH_CASES}/wave_flume_absorbing.opts -sph_dp 0.03
-  -floor_box -0.24,0,-0.09,2.59,0.21,0 -end_box 2.5,0,0,2.59,0.21,0.24 -paddle_box -0.09,0,0,0,0.21,0.24 -water_box 0,0,0,2.5,0.21,0.18
-  -sph_gauge_height 0.2,0.105,0.3,0.105,0.4,0.105,0.5,0.105,0.6,0.105,0.7,0.105,0.8,0.105,0.9,0.105,1.0,0.105,1.1,0.105,1.2,0.105
-  -ts_max_time 4.5 -sph_output_interval 0 -sph_output_dir validation_waves)
-sph_validation_check(validation_waves_check validation_waves ${SPH_VALIDATE} waves validation_waves --depth 0.18 --period 1 --stroke 0.04 --window 2.5,4.5 --report-only speed --plot validation_waves/waves.png)
+# Gravity waves: the absorbing flume's CI check is its 2D section (dim2.cmake,
+# validation_waves_2d); the 3D slab at dp = 0.03 is tools/run_validation.py --size absorbing_coarse waves.
 
 # Central gravity: a cube of water collapses into a ball; its centre of mass stays within dp of
 # the centre, no particle goes beyond the cube's corners, energy does not grow.

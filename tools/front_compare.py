@@ -219,6 +219,11 @@ def parse_args(argv):
     p.add_argument("--against", metavar="NAME[,NAME]",
                    help="dataset keys for --max-rms (default: all)")
     p.add_argument("--json", metavar="OUT.json", help="write the results as JSON")
+    p.add_argument("--reference", metavar="REF.csv",
+                   help="another run's front CSV (e.g. the 3D slab for a 2D run): the RMS of "
+                        "Z - Z_ref on 45 times across the window is reported")
+    p.add_argument("--max-diff", type=float, metavar="X",
+                   help="with --reference: fail (exit 1) if that RMS exceeds X")
     p.add_argument("--self-test", action="store_true",
                    help="check the comparison on synthetic fronts and exit")
     args = p.parse_args(argv)
@@ -299,6 +304,29 @@ def main(argv=None, quiet=False):
             if status == 0:
                 status = 1
 
+    reference = None
+    if args.reference:
+        try:
+            tr, xr = load_sim(args.reference)
+        except (OSError, InputError) as exc:
+            err(exc)
+            return 2
+        t_ref, z_ref = tr * math.sqrt(2.0 * args.g / args.a), xr / args.a
+        grid = np.linspace(args.tmin, args.tmax, 45)
+        if min(t_sim[-1], t_ref[-1]) < args.tmax or max(t_sim[0], t_ref[0]) > args.tmin:
+            err(f"the two runs must cover the window {args.tmin:g} <= T <= {args.tmax:g}")
+            return 2
+        dz = np.interp(grid, t_sim, z_sim) - np.interp(grid, t_ref, z_ref)
+        rms = float(np.sqrt(np.mean(dz * dz)))
+        reference = {"csv": str(args.reference), "rms": rms, "max_abs_dz": float(np.max(np.abs(dz)))}
+        verdict = ""
+        if args.max_diff is not None:
+            reference["passed"] = rms <= args.max_diff
+            verdict = f" (at most {args.max_diff:g}): {'PASS' if rms <= args.max_diff else 'FAIL'}"
+            if rms > args.max_diff and status == 0:
+                status = 1
+        out(f"reference {args.reference}: RMS of Z - Z_ref {rms:.4f}, max {reference['max_abs_dz']:.4f}{verdict}")
+
     if args.plot:
         make_plot(args.plot, t_sim, z_sim, curves, results, args.tmin, args.tmax, args.a)
     if args.json:
@@ -307,7 +335,7 @@ def main(argv=None, quiet=False):
                "simulation_T_range": [float(t_sim[0]), float(t_sim[-1])],
                "datasets": {k: dict(file=DATASETS[k][0], label=DATASETS[k][1], **r)
                             for k, r in results.items()},
-               "check": check, "exit_status": status}
+               "check": check, "reference": reference, "exit_status": status}
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(doc, fh, indent=2)

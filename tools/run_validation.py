@@ -75,6 +75,15 @@ CASES = {
                             "-paddle_box", "-0.045,0,0,0,0.105,0.24", "-water_box", "0,0,0,2.5,0.105,0.2",
                             "-sph_gauge_height", ",".join(f"{x / 10:g},0.0525" for x in range(2, 13))],
                            ["waves", "{d}", "--depth", "0.195", "--period", "1", "--stroke", "0.04", "--window", "3,6"]),
+        # The same at dp = 0.03 (6 particles over the depth, which is then 0.18 m), to 4.5 s.
+        "absorbing_coarse": (["-options_file", f"{C}/wave_flume_absorbing.opts", "-sph_output_interval", "0", "-sph_dp", "0.03",
+                              "-floor_box", "-0.24,0,-0.09,2.59,0.21,0", "-end_box", "2.5,0,0,2.59,0.21,0.24",
+                              "-paddle_box", "-0.09,0,0,0,0.21,0.24", "-water_box", "0,0,0,2.5,0.21,0.18",
+                              "-sph_gauge_height", ",".join(f"{x / 10:g},0.105" for x in range(2, 13)), "-ts_max_time", "4.5"],
+                             ["waves", "{d}", "--depth", "0.18", "--period", "1", "--stroke", "0.04", "--window", "2.5,4.5", "--report-only", "speed"]),
+        # In 2D (wave_flume_2d.opts, dp = 0.01, 20 particles over the depth).
+        "2d": (["-options_file", f"{C}/wave_flume_2d.opts", "-sph_output_interval", "0"],
+               ["waves", "{d}", "--depth", "0.2", "--period", "1", "--stroke", "0.04", "--window", "3,6"]),
     },
     "mixing": {
         "ci": (["-options_file", f"{C}/mixing_tank.opts", "-sph_dp", "0.02", "-ts_max_time", "1", "-sph_output_interval", "0.25", "-sph_probe_interval", "0.01",
@@ -91,7 +100,7 @@ ORDER = ["cube", "cube_euler", "still", "central", "alpha", "hdp", "waves", "mix
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("cases", nargs="*", help=f"of {', '.join(ORDER)} (default: all but hdp and waves)")
-ap.add_argument("--size", default="ci", help="ci, full (or wide for still; periodic for still and waves; absorbing, absorbing_full for waves)")
+ap.add_argument("--size", default="ci", help="ci, full (or wide for still; periodic for still and waves; absorbing, absorbing_full, absorbing_coarse, 2d for waves)")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--sph", default=os.path.join(ROOT, "build", "sph"))
 ap.add_argument("--mpiexec", default="mpiexec")

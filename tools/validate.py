@@ -231,7 +231,7 @@ def cmd_still_water(a, rep):
     en, e = read_csv(os.path.join(a.dir, "energy.csv"))
     t = column(pn, p, "time")
     gauges = pn[2:]
-    z = np.array([float(n.split("_")[3]) for n in gauges])
+    z = np.array([float(n.split("_")[-1]) for n in gauges])
     exact = rho0 * g * (H - z)
     settle = a.settle if a.settle is not None else 0.8 * t[-1]
     w = t >= settle - 1e-12

@@ -11,7 +11,8 @@ typedef enum { OUTSIDE_REMOVE = 0, OUTSIDE_ERROR = 1 } OutsidePolicy;
 extern const char *const OutsidePolicies[];
 
 typedef struct {
-  DM          da;            // 3D DMDA, one dof, stencil width 0: only its layout is used
+  PetscInt    dim;           // -sph_dim: in 2D one cell across y, and the DMDA is 2D over x and z
+  DM          da;            // DMDA, one dof, stencil width 0: only its layout is used
   PetscReal   lo[3], hi[3];  // the global box [m]
   PetscReal   cell[3];       // cell edge in each direction (>= kernel support)
   PetscInt    n[3];          // cells in each direction
@@ -32,8 +33,10 @@ typedef struct {
 } Domain;
 
 // Reads -sph_outside, -sph_balance*, -sph_domain and -sph_periodic.
-PetscErrorCode DomainSetFromOptions(MPI_Comm comm, Domain *dom);
-// Builds the DMDA over [lo, hi] with cells >= cellmin (after DomainSetFromOptions); reads -da_processors_*.
+PetscErrorCode DomainSetFromOptions(MPI_Comm comm, PetscInt dim, Domain *dom);
+// Builds the DMDA over [lo, hi] with cells >= cellmin (after DomainSetFromOptions); reads
+// -da_processors_*. In 2D the y range is one cell about y = 0, and the DMDA's second axis is z
+// (-da_processors_y, -da_grid_y).
 PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom);
 PetscErrorCode DomainDestroy(Domain *dom);
 PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer);

@@ -52,6 +52,7 @@ typedef struct {
 } GeometryObject;
 
 typedef struct {
+  PetscInt       dim;               // -sph_dim (space.h): in 2D one lattice layer, at y = 0
   PetscReal      dp;                // -sph_dp: lattice spacing [m]
   PetscReal      origin[3];         // -sph_lattice_origin: sites at origin + (i + 1/2) dp
   PetscInt       nobj;
@@ -65,9 +66,17 @@ typedef struct {
   PetscReal      Hmax;              // tallest fluid object: its z extent [m]
 } Geometry;
 
+// The lattice sites within [lo, hi] along axis d: i in [*i0, *i1] (ShapeSiteRange); in 2D the
+// one layer, i = 0, across y.
+static inline void GeometrySiteRange(const Geometry *geo, PetscInt d, PetscReal lo, PetscReal hi, PetscInt *i0, PetscInt *i1)
+{
+  if (geo->dim == 2 && d == 1) *i0 = *i1 = 0;
+  else ShapeSiteRange(geo->origin[d], geo->dp, lo, hi, i0, i1);
+}
+
 // Reads the objects, checks them and counts their particles (every rank enumerates the
 // lattice), so errors come before any particle is made.
-PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, Geometry *geo);
+PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, PetscInt dim, Geometry *geo);
 // Every object's particles must lie inside the domain [lo, hi]: an error names the object.
 PetscErrorCode GeometryCheckDomain(MPI_Comm comm, const Geometry *geo, const PetscReal lo[3], const PetscReal hi[3]);
 PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer);

@@ -1,5 +1,5 @@
 #pragma once
-// Smoothing kernels W(r, h) in 3D and their gradients: the cubic spline and Wendland C2
+// Smoothing kernels W(r, h) in 3D or 2D and their gradients: the cubic spline and Wendland C2
 // (support 2h) and the quintic spline (support 3h). k->support is the radius beyond which
 // W = 0; the cell grid and the halo are built from it.
 #include <petscsys.h>
@@ -11,16 +11,18 @@ extern const char *const KernelTypes[];
 
 typedef struct {
   KernelType type;
+  PetscInt   dim;   // 3, or 2: the normalisation and the lattice (in the x-z plane) of the functions below
   PetscReal  h, inv_h, support, support2;
-  PetscReal  sigma; // 3D normalisation: cubic 1/(pi h^3), Wendland C2 21/(16 pi h^3), quintic 1/(120 pi h^3)
+  PetscReal  sigma; // 3D normalisation: cubic 1/(pi h^3), Wendland C2 21/(16 pi h^3), quintic 1/(120 pi h^3);
+                    // 2D: cubic 10/(7 pi h^2), Wendland C2 7/(4 pi h^2), quintic 7/(478 pi h^2)
   PetscReal  cF;    // sigma / h^2, the factor of KernelF
 } Kernel;
 
-PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h);
+PetscErrorCode KernelSetUp(Kernel *k, KernelType type, PetscReal h, PetscInt dim);
 
-// M = -1/3 sum_b dp^3 x_b . grad W(x_b) over the sites x_b != 0 of the cubic lattice of spacing dp
-// [19]: the SPH gradient of a linear field on that lattice is M times the exact one (Wendland C2
-// at h = 1.4 dp: 0.9914). Scaling grad W by 1/M makes it exact.
+// M = -1/d sum_b dp^d x_b . grad W(x_b) over the sites x_b != 0 of the cubic (2D: square, in the
+// x-z plane) lattice of spacing dp [19]: the SPH gradient of a linear field on that lattice is M
+// times the exact one (Wendland C2 at h = 1.4 dp: 0.9914 in 3D). Scaling grad W by 1/M makes it exact.
 PetscReal KernelLatticeGradientMoment(const Kernel *k, PetscReal dp);
 
 // Linear stability [2] (docs/model.md) of the cubic particle lattice of spacing dp under a uniform pressure p > 0,
@@ -31,9 +33,11 @@ PetscReal KernelLatticeGradientMoment(const Kernel *k, PetscReal dp);
 // speed of sound, the rest only by M. *stiffness: the least eigenvalue of M on the plane
 // normal to g (all of M where g = 0), over q in the Brillouin zone [1/m^5]; negative means that
 // some mode grows, at the rate sqrt(2 (p / rho) dp^3 |stiffness|) [1/s]; q[3]: where, in units
+// (2D: the square lattice and modes in the x-z plane, [1/m^4], dp^2 in the rate)
 // of pi/dp. E.g. the cubic spline at h = 1.2 dp is unstable (columns sliding past each other,
 // q = (1, 0, 0)), Wendland C2 at h = 1.4 dp is not.
-PetscErrorCode KernelLatticeStiffness(const Kernel *k, PetscReal dp, PetscReal *stiffness, PetscReal q[3]);
+// qmin: only the modes with |q| >= qmin pi/dp (0: all; PHYSICS_LATTICE_QMIN for the verdict sph prints).
+PetscErrorCode KernelLatticeStiffness(const Kernel *k, PetscReal dp, PetscReal qmin, PetscReal *stiffness, PetscReal q[3]);
 // M(q) [1/m^5] and g(q) [1/m^4] above at one wave vector q [1/m].
 PetscErrorCode KernelLatticeMatrix(const Kernel *k, PetscReal dp, const PetscReal q[3], PetscReal M[3][3], PetscReal g[3]);
 

@@ -23,7 +23,7 @@ typedef struct {
 
 // Reads the motion of one object from options with the given prefix, e.g. prefix "paddle_"
 // reads -paddle_motion sine -paddle_amplitude 0.05 ... (see MotionSetFromOptions in motion.cpp).
-PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], Motion *mo);
+PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt dim, Motion *mo);
 PetscErrorCode MotionView(const Motion *mo, PetscViewer viewer);
 // Position, velocity and acceleration at time t of the particle that was at x0 at t = 0.
 void MotionEvaluate(const Motion *mo, const PetscReal x0[3], PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3]);

@@ -88,8 +88,9 @@ static inline PetscInt CellListMaxCandidates(const CellList *cl)
 {
   PetscInt occ = 0;
   for (PetscInt c = 0; c < cl->ncell; c++) occ = PetscMax(occ, cl->start[c + 1] - cl->start[c]);
-  const PetscInt side = 2 * cl->reach + 1;
-  return side * side * side * occ;
+  PetscInt cells = 1; // (2 reach + 1) per axis, fewer where the grid is narrower (2D: one across y)
+  for (PetscInt d = 0; d < 3; d++) cells *= PetscMin(2 * cl->reach + 1, cl->n[d]);
+  return cells * occ;
 }
 
 // Whether a cell within the neighbour reach of local cell c is flagged (flag: one per local cell).

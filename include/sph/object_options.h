@@ -3,11 +3,13 @@
 // "NAME_"), between PetscOptionsBegin/End. Errors name the object, the option and the value.
 #include <petscsys.h>
 #include "sph/compat.h"
+#include "sph/space.h"
 
 #define OBJECT_NAME_LEN 64
 
-// A vector of exactly n reals; unit: normalised (an error if zero); given (may be NULL): it was set.
-PetscErrorCode ObjectOptionsVector(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscInt n, PetscReal v[], PetscBool required, PetscBool unit, PetscBool *given);
+// One item of the layout (space.h) in dimension dim, into v in its 3D form; unit: normalised (an
+// error if zero); given (may be NULL): it was set.
+PetscErrorCode ObjectOptionsVector(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscInt dim, SpaceLayout layout, PetscReal v[], PetscBool required, PetscBool unit, PetscBool *given);
 // A real in the given range (an error outside it).
 typedef enum { OBJECT_REAL_ANY, OBJECT_REAL_POSITIVE, OBJECT_REAL_NONNEGATIVE } ObjectRealRange;
 PetscErrorCode ObjectOptionsReal(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], PetscReal *v, PetscBool required, ObjectRealRange range);

@@ -22,6 +22,7 @@ typedef enum { PARTICLE_MASS_RHO0 = 0, PARTICLE_MASS_DENSITY = 1 } ParticleMassT
 extern const char *const ParticleMassTypes[];
 
 typedef struct {
+  PetscInt     dim;       // -sph_dim (space.h): 2 or 3
   PetscReal    rho0;      // reference density [kg/m^3]
   PetscReal    c0;        // reference speed of sound [m/s]
   PetscReal    gamma;     // Tait exponent
@@ -49,11 +50,18 @@ typedef struct {
   Kernel       kernel;  // with -sph_kernel_gradient lattice its cF holds the 1/M of [19]
 } Physics;
 
-// The mass of a particle of initial density rho on the lattice of spacing dp [20].
+// The mass of a particle of initial density rho on the lattice of spacing dp [20]: times dp^3,
+// or dp^2 in 2D (a mass per unit width).
 static inline PetscReal PhysicsParticleMass(const Physics *ph, PetscReal rho, PetscReal dp)
 {
-  return (ph->particle_mass == PARTICLE_MASS_DENSITY ? rho : ph->rho0) * dp * dp * dp;
+  return (ph->particle_mass == PARTICLE_MASS_DENSITY ? rho : ph->rho0) * dp * dp * (ph->dim == 2 ? 1.0 : dp);
 }
+
+// The verdict on the lattice's stability under pressure that sph prints considers the modes of
+// wavelength 4 dp and less, |q| >= 0.5 pi/dp (docs/model.md, "Lattice stability": the longer
+// waves' stiffness is the lattice's quadrature error of a continuum value 0, and its sign does
+// not tell whether water comes to rest).
+#define PHYSICS_LATTICE_QMIN 0.5
 
 // The largest density diffusion coefficient that the Verlet scheme (-ts_type sphverlet) keeps
 // stable (docs/model.md, "Time integration").
@@ -64,7 +72,7 @@ static inline PetscReal PhysicsParticleMass(const Physics *ph, PetscReal rho, Pe
 void PhysicsDefaults(Physics *ph);
 // The defaults, then -sph_kernel, -sph_rho0, -sph_c0, -sph_gamma, -sph_gravity, -sph_alpha,
 // -sph_beta, -sph_xsph, -sph_delta_sph, -sph_delta, -sph_nu.
-PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, Physics *ph);
+PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, PetscInt dim, Physics *ph);
 // The derived parameters for smoothing length h and particle spacing dp: c0 = 10 sqrt(|g| Hmax)
 // unless given (Hmax: the tallest fluid column), B, the kernel, the diffusion and viscosity
 // coefficients.
@@ -134,7 +142,7 @@ typedef struct {
   PetscReal mu_max; // max |mu_ij|, for the time step
   PetscReal shift[3]; // particle shifting [18]: sum_j (1 + R (W_ij/W(dp))^4) V_j grad_i W_ij
   PetscReal gradc[3]; // sum_j V_j grad_i W_ij, the gradient of the particle concentration
-  PetscReal divr;     // -sum_j V_j (x_i - x_j) . grad_i W_ij: 3 inside the fluid, less near its surface
+  PetscReal divr;     // -sum_j V_j (x_i - x_j) . grad_i W_ij: the dimension inside the fluid, less near its surface
 } PairSum;
 
 // The options of the pair terms fixed at compile time (a template argument of PairInteractionOf).
@@ -230,14 +238,15 @@ static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], P
 
 // The particle shifting velocity [18] of a fluid particle from its pair sums (PAIR_SHIFT), at the
 // flow's speed u: du = -A h u sum_j (1 + R (W_ij/W(dp))^4) V_j grad_i W_ij (Sun et al. 2017,
-// as a velocity); near the free surface, where div r < 2.5 (3 inside the fluid), only its
-// part along the surface, normal to grad C (Lind et al. 2012); none in a splash, div r < 1.
+// as a velocity); near the free surface, where div r < d - 1/2 (d, the dimension, inside the
+// fluid), only its part along the surface, normal to grad C (Lind et al. 2012); none in a
+// splash, div r < d/3.
 static inline void PhysicsShiftingVelocity(const Physics *ph, PetscReal u, const PairSum &sum, PetscReal du[3])
 {
-  const PetscReal c  = -ph->shift_coef * ph->kernel.h * u;
+  const PetscReal c  = -ph->shift_coef * ph->kernel.h * u, surface = ph->dim - 0.5, splash = ph->dim / 3.0;
   const PetscReal g2 = sum.gradc[0] * sum.gradc[0] + sum.gradc[1] * sum.gradc[1] + sum.gradc[2] * sum.gradc[2];
-  for (PetscInt d = 0; d < 3; d++) du[d] = sum.divr < 1.0 ? 0.0 : c * sum.shift[d];
-  if (sum.divr >= 2.5 || sum.divr < 1.0 || g2 == 0) return;
+  for (PetscInt d = 0; d < 3; d++) du[d] = sum.divr < splash ? 0.0 : c * sum.shift[d];
+  if (sum.divr >= surface || sum.divr < splash || g2 == 0) return;
   const PetscReal dn = (du[0] * sum.gradc[0] + du[1] * sum.gradc[1] + du[2] * sum.gradc[2]) / g2;
   for (PetscInt d = 0; d < 3; d++) du[d] -= dn * sum.gradc[d];
 }

@@ -62,6 +62,7 @@ typedef struct {
   PetscReal last_front; // last value written [m]
 
   PetscInt     nheight;                          // surface-height gauges
+  PetscInt     dim;                              // -sph_dim: in 2D gauges are named without y
   PetscReal    height_xy[2 * PROBES_MAX_GAUGES]; // -sph_gauge_height x1,y1,x2,y2,... [m]
   HeightMethod height_method;                    // -sph_gauge_height_method
   PetscReal    height_radius;                    // -sph_gauge_radius [m] (particle method)

@@ -50,7 +50,7 @@ static inline void ShapeSiteRange(PetscReal origin, PetscReal dp, PetscReal lo, 
 
 // Reads bed->file on rank 0 into bed (format in geometry.h); every rank gets the grid or the
 // same error, which names the object.
-PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], Bathymetry *bed);
+PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], PetscInt dim, Bathymetry *bed);
 PetscReal      BathymetryHeight(const Bathymetry *b, PetscReal x, PetscReal y);
 // Whether the shape fills the lattice site at p (spacing dp).
 bool ShapeHolds(const Shape *s, PetscReal dp, const PetscReal p[3]);
@@ -58,7 +58,8 @@ bool ShapeHolds(const Shape *s, PetscReal dp, const PetscReal p[3]);
 void ShapeExtent(const Shape *s, PetscReal dp, PetscReal e[6]);
 // The point q of the fluid-side surface nearest to the wall site x: a container's inner surface
 // (a solid's own surface) from outside (inside); a bed's from its tangent plane. A box's faces
-// across a periodic direction are seams, not surfaces.
+// across a periodic direction are seams, not surfaces, and so are a cylinder's ends if its axis
+// lies along one (in 2D: y).
 void ShapeNearestSurfacePoint(const Shape *s, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal q[3]);
 // The shape and its parameters in words, for GeometryView.
 PetscErrorCode ShapeDescribe(const Shape *s, char buf[], size_t len);

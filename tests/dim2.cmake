@@ -1,0 +1,43 @@
+# Two-dimensional runs (-sph_dim 2): the 2D cases at CI size against theory and experiment
+# (docs/validation.md, "2D"), and what holds in 3D: 1 against 2, 3 and 4 ranks and 2 threads
+# bitwise, a restart on another rank count, ParaView opening the output. The kernels' 2D
+# normalisation and gradients are test_kernel's.
+
+# A low, wide column across the rank borders of every layout (in 2D the DMDA's second axis is z).
+set(SMALL_DAM_2D -sph_dim 2 -sph_dp 0.0028575 -column_box 0,0,0.2,0.06 -ts_max_steps 300 -sph_output_interval 0 -sph_probe_interval 0)
+foreach(np 1 2 3 4)
+  sph_mpi_test(parallel_2d_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_dir parallel_2d_np${np})
+endforeach()
+sph_mpi_test(parallel_2d_zslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_dir parallel_2d_zslabs_np3 -da_processors_x 1 -da_processors_y 3)
+sph_mpi_test(parallel_2d_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_dir parallel_2d_boxes_np4 -da_processors_x 2 -da_processors_y 2)
+sph_mpi_test(parallel_2d_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_threads 2 -test_dir parallel_2d_threads2_np1)
+# A run split at a checkpoint and resumed on 3 ranks ends in the straight 2-rank run's state.
+set(RESTART_CASE_2D ${SMALL_DAM_2D} -sph_output_interval 0.004 -sph_probe_interval 0.001 -tank_force true ${SPH_OPTS})
+list(REMOVE_ITEM RESTART_CASE_2D -ts_max_steps 300)
+add_test(NAME restart_2d_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_2d_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE_2D})
+set_tests_properties(restart_2d_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+
+# Still water at dp = H/20: the criteria of the 3D tank (hydrostatic pressure within 3 % RMS,
+# rest below 1e-3 sqrt(gH), the start-up period within 15 % of 4H/c0).
+sph_validation_run(validation_still_2d_run 1 validation_still_2d -options_file ${SPH_CASES}/still_water_2d.opts -sph_dp 0.005 -sph_output_interval 0 -sph_output_dir validation_still_2d)
+sph_validation_check(validation_still_2d_check validation_still_2d ${SPH_VALIDATE} still-water validation_still_2d --depth 0.1 --settle 0.8 --plot validation_still_2d/still_water.png)
+
+# The dam break at a/20 against Martin & Moyce's Table 2 (RMS within 0.15), with snapshots
+# for ParaView.
+sph_validation_run(validation_dambreak_2d_run 2 validation_dambreak_2d -options_file ${SPH_CASES}/dam_break_2d.opts -sph_dp 0.0028575 -sph_output_interval 0.025 -sph_output_dir validation_dambreak_2d)
+sph_validation_check(validation_dambreak_2d_front validation_dambreak_2d ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/front_compare.py validation_dambreak_2d/front.csv --a 0.05715 --max-rms 0.15 --against mm_table2 --plot validation_dambreak_2d/front.png)
+if(SPH_PVBATCH)
+  add_test(NAME paraview_open_2d COMMAND ${SPH_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_check.py validation_dambreak_2d/particles.xdmf 1478 8 validation_dambreak_2d/paraview.png)
+  set_tests_properties(paraview_open_2d PROPERTIES FIXTURES_REQUIRED validation_dambreak_2d)
+endif()
+
+# Planar Poiseuille flow at dp = d/20: the layers' velocities within 2 % of u_max of the parabola.
+sph_validation_run(validation_poiseuille_2d_run 1 validation_poiseuille_2d -options_file ${SPH_CASES}/poiseuille_2d.opts -sph_output_interval 0 -sph_output_dir validation_poiseuille_2d)
+sph_validation_check(validation_poiseuille_2d_check validation_poiseuille_2d ${SPH_VALIDATE} profile validation_poiseuille_2d --flow poiseuille --d 1e-3 --dp 5e-5 --nu 1e-6 --F 1e-4 --plot validation_poiseuille_2d/profile.png)
+
+# Gravity waves in the absorbing flume at dp = 0.01 (20 particles over the depth), to t = 4.5 s,
+# fitted over two periods: phase speed within 5 % of linear dispersion, height within 15 % of
+# the piston's transfer function. (The 3D slab flume, at dp = 0.03 6 % fast, is
+# tools/run_validation.py's.)
+sph_validation_run(validation_waves_2d_run 2 validation_waves_2d -options_file ${SPH_CASES}/wave_flume_2d.opts -ts_max_time 4.5 -sph_output_interval 0 -sph_output_dir validation_waves_2d)
+sph_validation_check(validation_waves_2d_check validation_waves_2d ${SPH_VALIDATE} waves validation_waves_2d --depth 0.2 --period 1 --stroke 0.04 --window 2.5,4.5 --plot validation_waves_2d/waves.png)
