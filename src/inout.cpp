@@ -50,6 +50,7 @@ PetscErrorCode InOutSetFromOptions(MPI_Comm comm, const Geometry *geo, PetscReal
   PetscCall(PetscMemzero(io, sizeof(*io)));
   io->group0  = geo->nobj;
   io->dp      = geo->dp;
+  io->dim     = geo->dim;
   io->support = support;
   // One block: -help prints a block's title only once, and skips a later block of that title.
   PetscOptionsBegin(comm, NULL, "Inflow and outflow options", NULL);

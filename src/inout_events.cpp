@@ -221,7 +221,7 @@ PetscErrorCode InOutSummary(InOut *io, const State *st)
   PetscFunctionBeginUser;
   if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(TallyState(st, tally));
-  PetscCall(PetscPrintf(st->comm, "inflow and outflow: %" PetscInt64_FMT " particles injected, %" PetscInt64_FMT " removed; fluid particles %.0f -> %.0f, fluid volume %g -> %g m^3 (%+.3f%%); next id %" PetscInt64_FMT "\n", io->injected, io->removed, (double)io->first[0], (double)tally[0], (double)io->first[1], (double)tally[2], (double)(100 * (tally[2] / io->first[1] - 1)), io->next_gid));
+  PetscCall(PetscPrintf(st->comm, "inflow and outflow: %" PetscInt64_FMT " particles injected, %" PetscInt64_FMT " removed; fluid particles %.0f -> %.0f, fluid volume %g -> %g m^%" PetscInt_FMT " (%+.3f%%); next id %" PetscInt64_FMT "\n", io->injected, io->removed, (double)io->first[0], (double)tally[0], (double)io->first[1], (double)tally[2], io->dim, (double)(100 * (tally[2] / io->first[1] - 1)), io->next_gid));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

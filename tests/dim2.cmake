@@ -41,3 +41,21 @@ sph_validation_check(validation_poiseuille_2d_check validation_poiseuille_2d ${S
 # tools/run_validation.py's.)
 sph_validation_run(validation_waves_2d_run 2 validation_waves_2d -options_file ${SPH_CASES}/wave_flume_2d.opts -ts_max_time 4.5 -sph_output_interval 0 -sph_output_dir validation_waves_2d)
 sph_validation_check(validation_waves_2d_check validation_waves_2d ${SPH_VALIDATE} waves validation_waves_2d --depth 0.2 --period 1 --stroke 0.04 --window 2.5,4.5 --plot validation_waves_2d/waves.png)
+
+# Inflow and outflow: the channel of cases/channel_inout.opts in 2D (periodic along z), on 3
+# ranks: the fluid's area within 2 % of the initial over the last flow-through time, as many
+# particles removed as injected, new ids unique and never reused.
+set(INOUT_2D -options_file ${PROJECT_SOURCE_DIR}/cases/channel_inout.opts -sph_dim 2 -water_box 0,0,0.24,0.07 -in_box -0.03,0,0,0.07 -in_velocity 0.5,0
+  -out_box 0.24,0,0.3,0.07 -sph_domain -0.03,0,0.3,0.07 -sph_periodic z -sph_gravity 0,0 -sph_output_interval 0)
+sph_mpi_test(inout_channel_2d_np3 3 $<TARGET_FILE:sph> ${INOUT_2D} -ts_max_time 1.44 -sph_output_dir inout_2d_np3)
+set_tests_properties(inout_channel_2d_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" FIXTURES_SETUP inout_2d_np3)
+add_test(NAME inout_balance_2d_np3 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inout.py --length 0.24 --velocity 0.5 --tol 0.02 --skip 2 --ids inout_2d_np3 --t-end 1.44)
+set_tests_properties(inout_balance_2d_np3 PROPERTIES FIXTURES_REQUIRED inout_2d_np3)
+
+# Wall pressure: Buchner's dam break on a wall in 2D (cases/buchner_impact_2d.opts, the impact
+# set) at dp = H/30: the arrival, the plateau and the second peak's height asserted; its time,
+# the noise and the negative pressures are known misses (docs/validation.md, "Wall pressure"),
+# reported.
+sph_validation_run(validation_buchner_2d_run 1 validation_buchner_2d -options_file ${SPH_CASES}/buchner_impact_2d.opts -sph_dp 0.02 -floor_box -0.06,-0.06,3.2796,0
+  -near_box -0.06,0,0,1.8 -far_box 3.2196,0,3.2796,1.8 -sph_gauge_pressure 3.22,0.12,3.2,0.12 -sph_output_interval 0 -sph_output_dir validation_buchner_2d)
+sph_validation_check(validation_buchner_2d_check validation_buchner_2d ${SPH_VALIDATE} buchner validation_buchner_2d --H 0.6 --report-only peak-time,noise,negative --plot validation_buchner_2d/buchner.png)

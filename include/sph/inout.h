@@ -46,6 +46,7 @@ typedef struct {
   Outlet     outlet[INOUT_MAX];
   PetscInt   group0;            // the number of geometry objects
   PetscReal  dp, support;       // lattice spacing, kernel support [m]
+  PetscInt   dim;               // -sph_dim: volumes are areas per unit width in 2D
   PetscInt64 next_gid;          // the next new particle's id: ids are never reused
   PetscInt64 injected, removed; // totals since t = 0
   PetscBool  due;               // an event is due at the next rebuild
