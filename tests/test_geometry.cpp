@@ -151,15 +151,44 @@ static std::string Num(double v)
   return buf;
 }
 
+// A shape case: its options, and what it fills: V, its volume (2D: area), and A, the area of its
+// surface (2D: the perimeter).
+struct ShapeCase {
+  const char *what;
+  std::string opts;
+  double      V, A;
+};
+
+// Each case makes N particles with |N dp^d - V| <= A dp, global ids 0..N-1 each once (in 2D all at y = 0).
+static PetscErrorCode CheckShapeCases(MPI_Comm comm, const std::vector<ShapeCase> &cases, PetscInt dim, double dp)
+{
+  const double cell = std::pow(dp, (double)dim);
+
+  PetscFunctionBeginUser;
+  for (const ShapeCase &c : cases) {
+    Geometry    geo;
+    ParticleMap all;
+    PetscCall(BuildCase(comm, c.opts, &geo, all));
+    PetscInt64 N     = 0;
+    bool       plane = true;
+    for (const auto &p : all) {
+      N += p.second.group == 0;
+      plane = plane && p.second.x[1] == 0 && p.second.x0[1] == 0;
+    }
+    const double err = std::fabs(N * cell - c.V), tol = c.A * dp;
+    PetscCall(PetscPrintf(comm, "%s: N = %" PetscInt64_FMT ", N dp^%" PetscInt_FMT " = %.6g, %s = %.6g m^%" PetscInt_FMT ", |N dp^d - %s| = %.3g <= %s dp = %.3g\n", c.what, N, dim, N * cell, dim == 3 ? "V" : "A", c.V, dim, dim == 3 ? "V" : "A", err, dim == 3 ? "A" : "P", tol));
+    PetscCall(Check(comm, !all.empty() && err <= tol, dim == 3 ? "count within one lattice layer of the volume" : "count within one lattice layer of the area"));
+    if (dim == 2) PetscCall(Check(comm, plane, "every particle at y = 0"));
+    PetscCall(Check(comm, IdsComplete(&geo, all) && N == geo.obj[0].count, "global ids 0..N-1 once each, counts agree with GeometrySetFromOptions"));
+    PetscCall(GeometryDestroy(&geo));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode TestShapes(MPI_Comm comm)
 {
-  const double dp = 0.01, pi = PETSC_PI;
-  struct Case {
-    const char *what;
-    std::string opts;
-    double      V, A;
-  };
-  std::vector<Case> cases;
+  const double           dp = 0.01, pi = PETSC_PI;
+  std::vector<ShapeCase> cases;
   const std::string D = "-sph_dp 0.01 -sph_objects s,f ";
   // A small fluid sphere inside or beside each wall object, as a case needs fluid.
   auto fluid = [](const char *c) { return std::string(" -f_shape sphere -f_kind fluid -f_radius 0.02 -f_center ") + c; };
@@ -199,30 +228,14 @@ static PetscErrorCode TestShapes(MPI_Comm comm)
     cases.push_back({"bathymetry slope, 20 degrees from x = 0.1", bed + "-s_profile slope -s_z0 0.02 -s_slope_start 0.1 -s_slope_angle 20" + fluid("0.05,0.05,0.2"), lx * ly * t, 2 * ly * (0.1 + 0.2 / std::cos(th)) + sides});
     cases.push_back({"bathymetry step of 0.05 at x = 0.15, 2 layers", bed + "-s_layers 2 -s_profile step -s_z0 0 -s_step_x 0.15 -s_step_height 0.05" + fluid("0.05,0.05,0.2"), lx * ly * 2 * dp, 2 * (lx * ly + ly * 0.05) + 2 * (lx + ly) * 2 * dp});
   }
-  for (const Case &c : cases) {
-    Geometry    geo;
-    ParticleMap all;
-    PetscCall(BuildCase(comm, c.opts, &geo, all));
-    PetscInt64 N = 0;
-    for (const auto &p : all) N += p.second.group == 0;
-    const double err = std::fabs(N * dp * dp * dp - c.V), tol = c.A * dp;
-    PetscCall(PetscPrintf(comm, "%s: N = %" PetscInt64_FMT ", N dp^3 = %.6g, V = %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g\n", c.what, N, N * dp * dp * dp, c.V, err, tol));
-    PetscCall(Check(comm, !all.empty() && err <= tol, "count within one lattice layer of the volume"));
-    PetscCall(Check(comm, IdsComplete(&geo, all) && N == geo.obj[0].count, "global ids 0..N-1 once each, counts agree with GeometrySetFromOptions"));
-    PetscCall(GeometryDestroy(&geo));
-  }
+  PetscCall(CheckShapeCases(comm, cases, 3, dp));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 static PetscErrorCode TestShapes2D(MPI_Comm comm)
 {
-  const double dp = 0.01, pi = PETSC_PI, t = 3 * dp;
-  struct Case {
-    const char *what;
-    std::string opts;
-    double      A, P;
-  };
-  std::vector<Case> cases;
+  const double           dp = 0.01, pi = PETSC_PI, t = 3 * dp;
+  std::vector<ShapeCase> cases; // V: the area, A: the perimeter
   const std::string D = "-sph_dim 2 -sph_dp 0.01 -sph_objects s,f ";
   auto fluid = [](const char *c) { return std::string(" -f_shape cylinder -f_kind fluid -f_radius 0.02 -f_center ") + c; };
   cases.push_back({"solid rectangle (fluid)", "-sph_dim 2 -sph_dp 0.01 -sph_objects s -s_shape box -s_kind fluid -s_box 0.003,0.001,0.2047,0.1521", 0.2017 * 0.1511, 2 * (0.2017 + 0.1511)});
@@ -251,23 +264,7 @@ static PetscErrorCode TestShapes2D(MPI_Comm comm)
     PetscCallMPI(MPI_Barrier(comm));
     cases.push_back({"bed z(x) from a file of one row", bed + "-s_profile file -s_file bed_2d_row.txt" + fluid("0.15,0.15"), lx * t, 2 * lx + 2 * t});
   }
-  for (const Case &c : cases) {
-    Geometry    geo;
-    ParticleMap all;
-    PetscCall(BuildCase(comm, c.opts, &geo, all));
-    PetscInt64 N = 0;
-    bool       plane = true;
-    for (const auto &p : all) {
-      N += p.second.group == 0;
-      plane = plane && p.second.x[1] == 0 && p.second.x0[1] == 0;
-    }
-    const double err = std::fabs(N * dp * dp - c.A), tol = c.P * dp;
-    PetscCall(PetscPrintf(comm, "%s: N = %" PetscInt64_FMT ", N dp^2 = %.6g, A = %.6g m^2, |N dp^2 - A| = %.3g <= P dp = %.3g\n", c.what, N, N * dp * dp, c.A, err, tol));
-    PetscCall(Check(comm, !all.empty() && err <= tol, "count within one lattice layer of the area"));
-    PetscCall(Check(comm, plane, "every particle at y = 0"));
-    PetscCall(Check(comm, IdsComplete(&geo, all) && N == geo.obj[0].count, "global ids 0..N-1 once each, counts agree with GeometrySetFromOptions"));
-    PetscCall(GeometryDestroy(&geo));
-  }
+  PetscCall(CheckShapeCases(comm, cases, 2, dp));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
