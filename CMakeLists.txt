@@ -14,6 +14,10 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
 # Debian's PETSc.pc lacks HDF5's include path (PETSc's headers include hdf5.h).
 pkg_check_modules(HDF5MPI IMPORTED_TARGET hdf5-openmpi)
 find_package(OpenMP COMPONENTS CXX)
+# Geometry from CAD files (src/mesh.cpp): assimp reads the mesh, CGAL (header-only) answers the
+# inside and nearest-point queries.
+find_package(assimp REQUIRED)
+find_package(CGAL REQUIRED)
 
 add_library(sphcore STATIC
   src/errors.cpp src/log.cpp src/space.cpp src/kernel.cpp src/physics.cpp src/state.cpp src/object_options.cpp src/motion.cpp
@@ -22,6 +26,14 @@ add_library(sphcore STATIC
   src/rhs.cpp src/sim.cpp src/run.cpp)
 target_include_directories(sphcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sphcore PUBLIC PkgConfig::PETSC MPI::MPI_CXX)
+# CGAL's usage requirements (-frounding-math, which its interval filters need) stay on mesh.cpp:
+# an object library of its own, whose objects sphcore holds.
+add_library(sphmesh OBJECT src/mesh.cpp)
+target_include_directories(sphmesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sphmesh PRIVATE PkgConfig::PETSC MPI::MPI_CXX assimp::assimp CGAL::CGAL)
+target_compile_options(sphmesh PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_sources(sphcore PRIVATE $<TARGET_OBJECTS:sphmesh>)
+target_link_libraries(sphcore PUBLIC assimp::assimp $<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_LINK_LIBRARIES>)
 if(HDF5MPI_FOUND)
   target_link_libraries(sphcore PUBLIC PkgConfig::HDF5MPI)
 endif()

@@ -92,6 +92,46 @@ static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscInt dim, P
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// The options of a mesh read from a CAD file (prefix "NAME_"), within the object's options block.
+static PetscErrorCode MeshOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, Shape *sh, MeshTransform *tf)
+{
+  const MPI_Comm comm   = PetscOptionsObject->comm;
+  const char    *prefix = PetscOptionsObject->prefix;
+  PetscReal      rot[4] = {0, 0, 1, 0};
+  PetscInt       n      = 3;
+  PetscBool      set;
+
+  PetscFunctionBeginUser;
+  PetscCheck(dim == 3, comm, SPH_ERR_INPUT, "object %s: -%sshape mesh has no 2D form (-sph_dim 2): meshes are read in 3D only", name, prefix);
+  PetscCall(PetscOptionsString("-file", "Mesh file: STL (ASCII or binary), OBJ, PLY or another format assimp reads (required)", NULL, "", sh->file, sizeof(sh->file), &set));
+  PetscCheck(set, comm, SPH_ERR_INPUT, "object %s: -%sfile is required with -%sshape mesh", name, prefix, prefix);
+  PetscCall(PetscMemzero(tf, sizeof(*tf)));
+  tf->scale[0] = tf->scale[1] = tf->scale[2] = 1;
+  PetscCall(PetscOptionsRealArray("-scale", "Scale factors of the file's coordinates: one, or x,y,z (applied first; default 1)", NULL, tf->scale, &n, &set));
+  PetscCheck(!set || n == 1 || n == 3, comm, SPH_ERR_INPUT, "object %s: -%sscale takes one factor or three (x,y,z), got %" PetscInt_FMT " values", name, prefix, n);
+  if (set && n == 1) tf->scale[1] = tf->scale[2] = tf->scale[0];
+  for (PetscInt d = 0; d < 3; d++) PetscCheck(tf->scale[d] > 0, comm, SPH_ERR_INPUT, "object %s: -%sscale factor %g must be positive", name, prefix, (double)tf->scale[d]);
+  n = 4;
+  PetscCall(PetscOptionsRealArray("-rotate", "Rotation after scaling: axis x,y,z through the origin and angle [degrees], right-handed (default none)", NULL, rot, &n, &set));
+  PetscCheck(!set || n == 4, comm, SPH_ERR_INPUT, "object %s: -%srotate takes an axis and an angle in degrees, ax,ay,az,angle (4 values), got %" PetscInt_FMT " values", name, prefix, n);
+  const PetscReal len = std::sqrt(rot[0] * rot[0] + rot[1] * rot[1] + rot[2] * rot[2]);
+  PetscCheck(len > 0, comm, SPH_ERR_INPUT, "object %s: -%srotate: the axis must not be zero", name, prefix);
+  for (PetscInt d = 0; d < 3; d++) tf->axis[d] = rot[d] / len;
+  tf->angle = rot[3];
+  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-translate", "Translation x,y,z after scaling and rotating [m] (default 0,0,0)", dim, SPACE_POINTS, tf->translate, PETSC_FALSE, PETSC_FALSE, NULL));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// A mesh object's file read; what it fills needs a closed surface.
+static PetscErrorCode MeshSetUp(MPI_Comm comm, const GeometryObject *o, const MeshTransform *tf, Shape *sh)
+{
+  PetscFunctionBeginUser;
+  PetscCall(MeshRead(comm, o->name, sh->file, tf, &sh->mesh));
+  const MeshInfo *m = MeshGetInfo(sh->mesh);
+  PetscCheck(m->closed, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed (%" PetscInt64_FMT " boundary edges, %" PetscInt64_FMT " edges of more than two triangles): a %s fills the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid" : sh->hollow ? "hollow wall lies outside" : "solid wall");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 // The load output of object o (within its options block): -NAME_force, -NAME_force_point.
 static PetscErrorCode ForceOptions(PetscOptionItems *PetscOptionsObject, PetscInt dim, GeometryObject *o)
 {
@@ -114,11 +154,12 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   PetscInt        shape = o->sh.type, kind = o->kind == KIND_FLUID ? 0 : 1;
   const PetscBool req        = (PetscBool)!builtin;
   PetscBool       region_set = PETSC_FALSE;
+  MeshTransform   tf;
 
   PetscFunctionBeginUser;
   PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", o->name));
   PetscOptionsBegin(comm, prefix, "Geometry object (one of -sph_objects)", NULL);
-  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-shape", "Shape: box, cylinder, sphere or bathymetry (required)", GeometryShapes, SHAPE_BATHYMETRY + 1, &shape, req));
+  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-shape", "Shape: box, cylinder, sphere, bathymetry or mesh (a CAD file) (required)", GeometryShapes, SHAPE_MESH + 1, &shape, req));
   o->sh.type = (GeometryShape)shape;
   if (o->sh.type == SHAPE_BATHYMETRY && !builtin) kind = 1;
   PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-kind", "Particles: fluid or wall (required; a bathymetry is a wall)", Kinds, 2, &kind, (PetscBool)(req && o->sh.type != SHAPE_BATHYMETRY)));
@@ -151,11 +192,15 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   case SHAPE_BATHYMETRY:
     PetscCall(BedOptions(PetscOptionsObject, o->name, geo->dim, req, &o->sh.bed, &region_set));
     break;
+  case SHAPE_MESH:
+    PetscCall(MeshOptions(PetscOptionsObject, o->name, geo->dim, &o->sh, &tf));
+    break;
   }
   if (o->kind != KIND_WALL) o->sh.hollow = PETSC_FALSE; // the built-in tank made fluid: a solid box
   if (o->kind == KIND_WALL && o->sh.type != SHAPE_BATHYMETRY) {
     PetscCall(PetscOptionsBool("-hollow", "A container: the wall is -NAME_layers lattice layers outside the surface (default false: filled)", NULL, o->sh.hollow, &o->sh.hollow, NULL));
     if (o->sh.hollow && o->sh.type != SHAPE_SPHERE) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
+    PetscCheck(!o->sh.lid || o->sh.type != SHAPE_MESH, comm, SPH_ERR_INPUT, "object %s: -%slid: a hollow mesh is closed by its own surface, it has no lid", o->name, prefix);
   }
   if (o->sh.hollow || o->sh.type == SHAPE_BATHYMETRY) {
     PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));
@@ -169,6 +214,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
   if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
+  if (o->sh.type == SHAPE_MESH) PetscCall(MeshSetUp(comm, o, &tf, &o->sh));
   ShapeExtent(&o->sh, geo->dp, o->extent);
   for (PetscInt d = 0; d < 3; d++) GeometrySiteRange(geo, d, o->extent[d], o->extent[d + 3], &o->lo[d], &o->hi[d]);
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -303,7 +349,7 @@ PetscErrorCode GeometryCheckDomain(MPI_Comm comm, const Geometry *geo, const Pet
     const PetscReal      *b = o->pbox;
     bool                  outside = false;
     for (PetscInt d = 0; d < 3; d++) outside = outside || b[d + 3] <= lo[d] || b[d] >= hi[d];
-    PetscCheck(!outside, comm, SPH_ERR_INPUT, "object %s lies entirely outside -sph_domain [%g, %g] x [%g, %g] x [%g, %g]: its particles span [%g, %g] x [%g, %g] x [%g, %g]", o->name, (double)lo[0], (double)hi[0], (double)lo[1], (double)hi[1], (double)lo[2], (double)hi[2], (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]);
+    PetscCheck(!outside, comm, SPH_ERR_INPUT, "object %s%s%s%s lies entirely outside -sph_domain [%g, %g] x [%g, %g] x [%g, %g]: its particles span [%g, %g] x [%g, %g] x [%g, %g]", o->name, o->sh.type == SHAPE_MESH ? " (mesh file " : "", o->sh.type == SHAPE_MESH ? o->sh.file : "", o->sh.type == SHAPE_MESH ? ")" : "", (double)lo[0], (double)hi[0], (double)lo[1], (double)hi[1], (double)lo[2], (double)hi[2], (double)b[0], (double)b[3], (double)b[1], (double)b[4], (double)b[2], (double)b[5]);
     for (PetscInt d = 0; d < 3; d++) PetscCheck(b[d] >= lo[d] && b[d + 3] <= hi[d], comm, SPH_ERR_INPUT, "object %s: its particles span [%g, %g] along %c, outside -sph_domain [%g, %g]", o->name, (double)b[d], (double)b[d + 3], (char)('x' + d), (double)lo[d], (double)hi[d]);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -353,14 +399,12 @@ static PetscReal HydrostaticPressure(const Geometry *geo, const Physics *ph, Pet
 void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3])
 {
   const GeometryObject *o = &geo->obj[group];
-  PetscReal             q[3];
   if (o->kind == KIND_FLUID) {
     for (PetscInt d = 0; d < 3; d++) off[d] = 0;
     return;
   }
   const PetscBool seam[3] = {periodic[0], (PetscBool)(periodic[1] || geo->dim == 2), periodic[2]}; // 2D: across y
-  ShapeNearestSurfacePoint(&o->sh, geo->dp, seam, x, q);
-  for (PetscInt d = 0; d < 3; d++) off[d] = 2 * (q[d] - x[d]);
+  ShapeGhostOffset(&o->sh, geo->dp, seam, x, off);
 }
 
 PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, const Domain *dom, DM sw)
@@ -412,6 +456,9 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
 PetscErrorCode GeometryDestroy(Geometry *geo)
 {
   PetscFunctionBeginUser;
-  for (PetscInt g = 0; g < geo->nobj; g++) PetscCall(PetscFree(geo->obj[g].sh.bed.height));
+  for (PetscInt g = 0; g < geo->nobj; g++) {
+    PetscCall(PetscFree(geo->obj[g].sh.bed.height));
+    PetscCall(MeshDestroy(&geo->obj[g].sh.mesh));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-const char *const GeometryShapes[]     = {"box", "cylinder", "sphere", "bathymetry", "GeometryShape", "SHAPE_", NULL};
+const char *const GeometryShapes[]     = {"box", "cylinder", "sphere", "bathymetry", "mesh", "GeometryShape", "SHAPE_", NULL};
 const char *const BathymetryProfiles[] = {"flat", "slope", "step", "file", "BathymetryProfile", "PROFILE_", NULL};
 
 // Parses a bathymetry file (format in geometry.h; in 2D one row, ny = 1). Returns "" or what is
@@ -137,6 +137,7 @@ static bool InSolid(const Shape *o, const PetscReal p[3], PetscReal grow, PetscR
     for (PetscInt d = 0; d < 3; d++) r2 += PetscSqr(p[d] - o->center[d]);
     return r2 <= PetscSqr(o->radius + grow + tol);
   case SHAPE_BATHYMETRY:
+  case SHAPE_MESH:
     break;
   }
   return false;
@@ -150,6 +151,10 @@ bool ShapeHolds(const Shape *o, PetscReal dp, const PetscReal p[3])
     if (p[0] < R[0] - tol || p[0] > R[2] + tol || p[1] < R[1] - tol || p[1] > R[3] + tol) return false;
     const PetscReal f = BathymetryHeight(&o->bed, p[0], p[1]);
     return p[2] > f - t + tol && p[2] <= f + tol; // exactly `layers` sites per column
+  }
+  if (o->type == SHAPE_MESH) { // a container's wall: within layers dp outside the surface
+    if (!o->hollow) return MeshHolds(o->mesh, p, tol);
+    return MeshNear(o->mesh, p, t + tol) && !MeshHolds(o->mesh, p, tol);
   }
   if (!o->hollow) return InSolid(o, p, 0, 0, tol);
   return InSolid(o, p, t, o->lid ? t : 0, tol) && !InSolid(o, p, 0, 0, tol);
@@ -200,10 +205,17 @@ void ShapeExtent(const Shape *o, PetscReal dp, PetscReal e[6])
     e[4] = b->region[3];
     e[5] = fmax;
   } break;
+  case SHAPE_MESH:
+    for (PetscInt d = 0; d < 3; d++) {
+      e[d]     = MeshGetInfo(o->mesh)->bbox[d] - grow;
+      e[d + 3] = MeshGetInfo(o->mesh)->bbox[d + 3] + grow;
+    }
+    break;
   }
 }
 
-void ShapeNearestSurfacePoint(const Shape *o, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal q[3])
+// The point q of the fluid-side surface nearest to x (ShapeGhostOffset), but for meshes.
+static void NearestSurfacePoint(const Shape *o, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal q[3])
 {
   PetscReal r[3], along = 0, rad2 = 0;
   for (PetscInt d = 0; d < 3; d++) q[d] = x[d];
@@ -268,6 +280,18 @@ void ShapeNearestSurfacePoint(const Shape *o, PetscReal dp, const PetscBool peri
     q[1] += -fy * dist;
     q[2] += dist;
   } break;
+  case SHAPE_MESH:
+    break;
+  }
+}
+
+void ShapeGhostOffset(const Shape *o, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3])
+{
+  PetscReal q[3];
+  if (o->type == SHAPE_MESH) MeshGhostOffset(o->mesh, x, off); // computed so that a box's file gives a box's offsets
+  else {
+    NearestSurfacePoint(o, dp, periodic, x, q);
+    for (PetscInt d = 0; d < 3; d++) off[d] = 2 * (q[d] - x[d]);
   }
 }
 
@@ -306,10 +330,14 @@ PetscErrorCode ShapeDescribe(const Shape *o, char buf[], size_t len)
     }
     PetscCall(PetscSNPrintf(shape, sizeof(shape), "bathymetry over [%g, %g] x [%g, %g], %s", (double)R[0], (double)R[2], (double)R[1], (double)R[3], prof));
   } break;
+  case SHAPE_MESH: {
+    const MeshInfo *m = MeshGetInfo(o->mesh);
+    PetscCall(PetscSNPrintf(shape, sizeof(shape), "mesh %s: %" PetscInt64_FMT " triangles, box [%g, %g] x [%g, %g] x [%g, %g], area %g m^2, enclosed volume %g m^3%s", o->file, m->triangles, (double)m->bbox[0], (double)m->bbox[3], (double)m->bbox[1], (double)m->bbox[4], (double)m->bbox[2], (double)m->bbox[5], (double)m->area, (double)m->volume, o->hollow ? " (inner surface)" : ""));
+  } break;
   }
   if (o->type == SHAPE_BATHYMETRY) PetscCall(PetscSNPrintf(wall, sizeof(wall), ", %" PetscInt_FMT " layers", o->layers));
   else if (o->hollow) {
-    const char *ends = o->type == SHAPE_SPHERE ? "" : o->type == SHAPE_BOX ? (o->lid ? ", closed top" : ", open top") : (o->lid ? ", closed at both ends" : ", open at the far end");
+    const char *ends = o->type == SHAPE_SPHERE || o->type == SHAPE_MESH ? "" : o->type == SHAPE_BOX ? (o->lid ? ", closed top" : ", open top") : (o->lid ? ", closed at both ends" : ", open at the far end");
     PetscCall(PetscSNPrintf(wall, sizeof(wall), ", hollow, %" PetscInt_FMT " layers%s", o->layers, ends));
   }
   PetscCall(PetscSNPrintf(buf, len, "%s%s", shape, wall));

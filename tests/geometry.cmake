@@ -45,3 +45,20 @@ add_test(NAME geometry_inside_domain COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURC
 set_tests_properties(geometry_error_outside_domain geometry_inside_domain PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 # In 2D a bed file is one row along x.
 sph_geometry_error(bed_2d_two_rows "ny must be 1 with -sph_dim 2" -sph_dim 2 -sph_dp 0.01 -sph_objects water,bed -water_shape box -water_kind fluid -water_box 0,0.1,0.1,0.2 -bed_shape bathymetry -bed_profile file -bed_file ${GEO_D}/bed_2d_two_rows.txt)
+
+# Geometry from CAD files (tests/test_mesh.cpp): the STL files, written by tools/make_stl.py, in
+# units of 1e-4 m (integers, exact in STL's single precision).
+add_executable(test_mesh test_mesh.cpp)
+target_link_libraries(test_mesh PRIVATE sphcore)
+set(MAKE_STL ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/make_stl.py)
+execute_process(COMMAND ${MAKE_STL} box 30,20,10,2047,1033,1521 ${GEO_D}/mesh_box.stl COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${MAKE_STL} box 30,20,10,2047,1033,1521 ${GEO_D}/mesh_box_binary.stl --binary COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${MAKE_STL} box 0,0,0,2000,1000,1600 ${GEO_D}/mesh_ties.stl COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${MAKE_STL} box 0,0,0,2,1,1.5 ${GEO_D}/mesh_unit.stl COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${MAKE_STL} sphere 0.1,0.1,0.1,0.087 ${GEO_D}/mesh_sphere.stl --level 3 --binary COMMAND_ERROR_IS_FATAL ANY)
+foreach(case box sphere)
+  sph_mpi_test(geometry_mesh_${case} 1 $<TARGET_FILE:test_mesh> -test_case ${case} -test_mesh_dir ${GEO_D})
+endforeach()
+foreach(np 1 3)
+  sph_mpi_test(geometry_mesh_model_np${np} ${np} $<TARGET_FILE:test_mesh> -test_case model)
+endforeach()

@@ -1,11 +1,13 @@
 #pragma once
 // The shapes of geometry objects (geometry.h): which lattice sites they fill, the box that holds
 // them, the nearest point of their fluid-side surface (for mDBC ghost nodes), and bathymetry beds.
+// Mesh shapes (CAD files) are queried through mesh.h.
 #include <petscviewer.h>
 #include <cmath>
 #include "sph/compat.h"
+#include "sph/mesh.h"
 
-typedef enum { SHAPE_BOX = 0, SHAPE_CYLINDER, SHAPE_SPHERE, SHAPE_BATHYMETRY } GeometryShape;
+typedef enum { SHAPE_BOX = 0, SHAPE_CYLINDER, SHAPE_SPHERE, SHAPE_BATHYMETRY, SHAPE_MESH } GeometryShape;
 typedef enum { PROFILE_FLAT = 0, PROFILE_SLOPE, PROFILE_STEP, PROFILE_FILE } BathymetryProfile;
 extern const char *const GeometryShapes[];
 extern const char *const BathymetryProfiles[];
@@ -35,6 +37,8 @@ typedef struct {
   PetscReal     axis[3];   // cylinder: unit axis, from the near end to the far end
   PetscReal     radius, length;
   Bathymetry    bed;
+  char          file[PETSC_MAX_PATH_LEN]; // mesh: the CAD file
+  MeshSurface  *mesh;      // mesh: the surface after the transform (closed: it has an inside)
 } Shape;
 
 // A site closer than this (in units of dp) to a surface counts as inside: surfaces on lattice
@@ -56,10 +60,11 @@ PetscReal      BathymetryHeight(const Bathymetry *b, PetscReal x, PetscReal y);
 bool ShapeHolds(const Shape *s, PetscReal dp, const PetscReal p[3]);
 // The box e = xmin,ymin,zmin,xmax,ymax,zmax holding every point the shape can fill.
 void ShapeExtent(const Shape *s, PetscReal dp, PetscReal e[6]);
-// The point q of the fluid-side surface nearest to the wall site x: a container's inner surface
-// (a solid's own surface) from outside (inside); a bed's from its tangent plane. A box's faces
-// across a periodic direction are seams, not surfaces, and so are a cylinder's ends if its axis
-// lies along one (in 2D: y).
-void ShapeNearestSurfacePoint(const Shape *s, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal q[3]);
+// The mDBC ghost offset of the wall site x, 2 (q - x) for q the point of the fluid-side surface
+// nearest to it: a container's inner surface (a solid's own surface) from outside (inside); a
+// bed's from its tangent plane. A box's faces across a periodic direction are seams, not
+// surfaces, and so are a cylinder's ends if its axis lies along one (in 2D: y); a mesh's faces
+// are all surfaces.
+void ShapeGhostOffset(const Shape *s, PetscReal dp, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3]);
 // The shape and its parameters in words, for GeometryView.
 PetscErrorCode ShapeDescribe(const Shape *s, char buf[], size_t len);

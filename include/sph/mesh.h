@@ -1,0 +1,42 @@
+#pragma once
+// Surfaces read from CAD files, for -NAME_shape mesh (geometry.h): a triangle mesh read through
+// assimp (STL ASCII and binary, OBJ, PLY, ...), transformed, and held in CGAL's AABB tree, which
+// answers the inside test and the nearest surface point in O(log T) for T triangles. CGAL's
+// headers stay in src/mesh.cpp: here the mesh is an opaque handle.
+#include <petscsys.h>
+#include "sph/compat.h"
+
+typedef struct MeshSurface MeshSurface;
+
+// Applied to the file's coordinates in this order: scale, rotate, translate.
+typedef struct {
+  PetscReal scale[3];     // factors along x, y, z
+  PetscReal axis[3];      // rotation axis (unit), through the origin
+  PetscReal angle;        // rotation angle [degrees], right-handed about axis
+  PetscReal translate[3]; // [m]
+} MeshTransform;
+
+typedef struct {
+  PetscInt64 triangles;      // non-degenerate triangles
+  PetscInt64 boundary_edges; // edges of one triangle only (0: closed)
+  PetscInt64 nonmanifold;    // edges of more than two triangles
+  PetscBool  closed;         // no such edges, and a manifold surface: it has an inside
+  PetscReal  bbox[6];        // xmin,ymin,zmin,xmax,ymax,zmax after the transform [m]
+  PetscReal  area;           // [m^2]
+  PetscReal  volume;         // enclosed volume (closed meshes; else 0) [m^3]
+} MeshInfo;
+
+// Reads file on rank 0, transforms it and builds the tree on every rank. Errors (the same on
+// every rank) name the object and the file: unreadable, an unknown format, no triangles.
+// Vertices that are equal after reading are one vertex, so a closed STL is closed here.
+PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, MeshSurface **mesh);
+PetscErrorCode MeshDestroy(MeshSurface **mesh);
+const MeshInfo *MeshGetInfo(const MeshSurface *mesh);
+// Whether p lies inside the closed mesh or within distance tol of its surface.
+bool MeshHolds(const MeshSurface *mesh, const PetscReal p[3], PetscReal tol);
+// Whether some point of the surface lies within distance r of p.
+bool MeshNear(const MeshSurface *mesh, const PetscReal p[3], PetscReal r);
+// off = 2 (q - x), q the surface point nearest to x (the mDBC ghost offset). Of several equally
+// near points the one whose offset points most along x, then y, then z, towards -x before +x:
+// the order in which a built-in box takes its faces, so a box read from a file gives the same.
+void MeshGhostOffset(const MeshSurface *mesh, const PetscReal x[3], PetscReal off[3]);

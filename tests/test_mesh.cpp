@@ -1,0 +1,221 @@
+// Geometry objects read from CAD files (-NAME_shape mesh). -test_case selects:
+//   box     a box written as STL (ASCII, binary, and a unit file scaled, rotated and translated)
+//           makes the same particles, ids and positions, as the -NAME_shape box of the same
+//           faces; its enclosed volume is the box's and N dp^3 within A dp of it; the mDBC
+//           offsets of the solid box and of the container equal the built-in box's to 1e-12 m,
+//           ties between faces included (mesh.h); the container's count is the Steiner volume
+//           of its rounded shell within A dp;
+//   sphere  an icosphere's particles: their count within A dp / dp^3 of the sphere object's and
+//           of the mesh's enclosed volume; its offsets within the Hausdorff distance of the
+//           polyhedron to the sphere, 2 (R - r_in), of the sphere's;
+//   model   a model of Debian's assimp-testmodels (a Blender OBJ) filled with fluid: N dp^3
+//           within A dp of its enclosed volume, the same particles on every rank count;
+//   speed   the set-up time of a fine icosphere filled with fluid (printed, not checked).
+// -test_mesh_dir: the folder of the STL files (tools/make_stl.py, written by tests/geometry.cmake).
+#include "geometry_cases.h"
+#include <petsctime.h>
+#include <algorithm>
+
+static std::string dir = ".";
+
+// k * unit as the option string: the STL files hold integers, read with -NAME_scale unit, so
+// the box object's faces are exactly the mesh's.
+static std::string Box(const int k[6], double unit)
+{
+  std::string s;
+  for (int i = 0; i < 6; i++) s += (i ? "," : "") + Num(k[i] * unit);
+  return s;
+}
+
+// Largest |offset difference| between the objects g of a and b over the wall particles of a.
+static double OffsetDifference(const Geometry *a, const Geometry *b, const ParticleMap &sites, PetscInt g, PetscInt64 *ties, const PetscReal box[6])
+{
+  const PetscBool periodic[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
+  double          worst       = 0;
+  *ties                       = 0;
+  for (const auto &q : sites) {
+    const Particle &p = q.second;
+    if (p.group != g) continue;
+    PetscReal oa[3], ob[3], d[6];
+    GeometryGhostOffset(a, g, periodic, p.x, oa);
+    GeometryGhostOffset(b, g, periodic, p.x, ob);
+    for (PetscInt k = 0; k < 3; k++) worst = PetscMax(worst, std::fabs(oa[k] - ob[k]));
+    for (PetscInt k = 0; k < 3; k++) d[2 * k] = p.x[k] - box[k], d[2 * k + 1] = box[k + 3] - p.x[k];
+    std::sort(d, d + 6);
+    *ties += d[0] >= 0 && d[0] == d[1]; // inside, two faces equally near
+  }
+  return worst;
+}
+
+static PetscErrorCode TestBox(MPI_Comm comm)
+{
+  const int         k[6] = {30, 20, 10, 2047, 1033, 1521}; // [1e-4 m], faces off the lattice planes
+  const double      u = 1e-4, dp = 0.01, l[3] = {2017 * u, 1013 * u, 1511 * u};
+  const double      V = l[0] * l[1] * l[2], A = 2 * (l[0] * l[1] + l[1] * l[2] + l[0] * l[2]);
+  const std::string D = "-sph_dp 0.01 -sph_objects s,f -f_shape sphere -f_kind fluid -f_radius 0.02 ";
+  const std::string box = "-s_shape box -s_box " + Box(k, u), mesh = "-s_shape mesh -s_scale 1e-4 -s_file " + dir + "/mesh_box";
+  Geometry          gb, gm;
+  ParticleMap       pb, pm;
+
+  PetscFunctionBeginUser;
+  for (const char *file : {".stl", "_binary.stl"}) { // the fluid box and its file
+    PetscCall(BuildCase(comm, "-sph_dp 0.01 -sph_objects s -s_kind fluid " + box, &gb, pb));
+    PetscCall(BuildCase(comm, "-sph_dp 0.01 -sph_objects s -s_kind fluid " + mesh + file, &gm, pm));
+    const MeshInfo *m = MeshGetInfo(gm.obj[0].sh.mesh);
+    PetscCall(PetscPrintf(comm, "box from mesh_box%s: %" PetscInt64_FMT " triangles, volume %.17g m^3 (box %.17g), N = %" PetscInt64_FMT " (box object %" PetscInt64_FMT "), |N dp^3 - V| = %.3g <= A dp = %.3g\n", file, m->triangles, m->volume, V, gm.count, gb.count, std::fabs(gm.count * dp * dp * dp - m->volume), A * dp));
+    PetscCall(Check(comm, m->triangles == 12 && std::fabs(m->volume - V) <= 1e-12 * V && std::fabs(m->area - A) <= 1e-12 * A, "12 triangles, enclosed volume and area those of the box"));
+    PetscCall(Check(comm, std::fabs(gm.count * dp * dp * dp - m->volume) <= A * dp, "N dp^3 within A dp of the enclosed volume"));
+    PetscCall(Check(comm, !pm.empty() && pm == pb && IdsComplete(&gm, pm), "the same particles, ids and positions as the box object"));
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  { // a file [0,2] x [0,1] x [0,1.5] scaled by 0.1, turned 90 degrees about z, moved
+    PetscCall(BuildCase(comm, "-sph_dp 0.01 -sph_objects s -s_kind fluid -s_shape box -s_box 0.003,0.002,0.001,0.103,0.202,0.151", &gb, pb));
+    PetscCall(BuildCase(comm, "-sph_dp 0.01 -sph_objects s -s_kind fluid -s_shape mesh -s_file " + dir + "/mesh_unit.stl -s_scale 0.1 -s_rotate 0,0,1,90 -s_translate 0.103,0.002,0.001", &gm, pm));
+    PetscCall(PetscPrintf(comm, "scaled, rotated, translated file: N = %" PetscInt64_FMT " (box object %" PetscInt64_FMT ")\n", gm.count, gb.count));
+    PetscCall(Check(comm, !pm.empty() && pm == pb, "scale, rotate (about z by 90 degrees), translate: the box object's particles"));
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  // mDBC offsets: a solid wall, one on the lattice planes (sites equally near two or three faces),
+  // and the container.
+  const int         kt[6] = {0, 0, 0, 2000, 1000, 1600};
+  const std::string solid[3][2] = {{box, mesh + ".stl"}, {"-s_shape box -s_box " + Box(kt, u), "-s_shape mesh -s_scale 1e-4 -s_file " + dir + "/mesh_ties.stl"}, {box + " -s_lid true", mesh + ".stl"}};
+  for (int c = 0; c < 3; c++) {
+    const bool        hollow = c == 2;
+    const std::string h      = hollow ? "-s_hollow true -f_center 0.1,0.05,0.07 " : "-f_center 0.3,0.05,0.07 ";
+    PetscCall(BuildCase(comm, D + h + "-s_kind wall " + solid[c][0], &gb, pb));
+    PetscCall(BuildCase(comm, D + h + "-s_kind wall " + solid[c][1], &gm, pm));
+    PetscInt64   ties;
+    const double worst = OffsetDifference(&gb, &gm, pb, 0, &ties, gb.obj[0].sh.box);
+    PetscCall(PetscPrintf(comm, "%s: max |offset(mesh) - offset(box)| = %.3g m over the box's %" PetscInt64_FMT " wall sites (%" PetscInt64_FMT " equally near two faces)\n", hollow ? "container" : c ? "solid wall on the lattice planes" : "solid wall", worst, gb.obj[0].count, ties));
+    PetscCall(Check(comm, worst <= 1e-12 && (c != 1 || ties > 0), "mDBC offsets equal the box's to 1e-12 m"));
+    if (hollow) { // the shell within t of the box: V(t) - V = A t + pi (a + b + c) t^2 + 4 pi t^3 / 3
+      const double t = 3 * dp, pi = PETSC_PI, Vs = A * t + pi * (l[0] + l[1] + l[2]) * t * t + 4 * pi / 3 * t * t * t;
+      const double As = 2 * A + 2 * pi * (l[0] + l[1] + l[2]) * t + 4 * pi * t * t, N = (double)gm.obj[0].count;
+      PetscCall(PetscPrintf(comm, "container, 3 layers: N dp^3 = %.6g, shell volume %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g\n", N * dp * dp * dp, Vs, std::fabs(N * dp * dp * dp - Vs), As * dp));
+      PetscCall(Check(comm, std::fabs(N * dp * dp * dp - Vs) <= As * dp, "the container's wall: the rounded shell's volume within A dp"));
+    }
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TestSphere(MPI_Comm comm)
+{
+  const double      R = 0.087, dp = 0.01, c[3] = {0.1, 0.1, 0.1}, A = 4 * PETSC_PI * R * R, cell = dp * dp * dp;
+  const std::string D = "-sph_dp 0.01 -sph_objects s,f -f_shape box -f_kind fluid -f_box 0.2,0,0,0.25,0.05,0.05 ";
+  Geometry          gs, gm;
+  ParticleMap       ps, pm;
+
+  PetscFunctionBeginUser;
+  PetscCall(BuildCase(comm, D + "-s_kind wall -s_shape sphere -s_center 0.1,0.1,0.1 -s_radius 0.087", &gs, ps));
+  PetscCall(BuildCase(comm, D + "-s_kind wall -s_shape mesh -s_file " + dir + "/mesh_sphere.stl", &gm, pm));
+  const MeshInfo *m = MeshGetInfo(gm.obj[0].sh.mesh);
+  const double    Ns = (double)gs.obj[0].count, Nm = (double)gm.obj[0].count;
+  PetscCall(PetscPrintf(comm, "icosphere: %" PetscInt64_FMT " triangles, volume %.6g m^3 (sphere %.6g), N = %.0f (sphere object %.0f): |N - N_sphere| dp^3 = %.3g, |N dp^3 - V_mesh| = %.3g, <= A dp = %.3g\n", m->triangles, m->volume, 4 * PETSC_PI / 3 * R * R * R, Nm, Ns, std::fabs(Nm - Ns) * cell, std::fabs(Nm * cell - m->volume), A * dp));
+  PetscCall(Check(comm, std::fabs(Nm - Ns) * cell <= A * dp, "count within A dp / dp^3 of the sphere object's"));
+  PetscCall(Check(comm, std::fabs(Nm * cell - m->volume) <= m->area * dp, "N dp^3 within A dp of the enclosed volume"));
+  // The polyhedron's inradius: half its offset at the centre.
+  const PetscBool periodic[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
+  PetscReal       o0[3];
+  GeometryGhostOffset(&gm, 0, periodic, c, o0);
+  const double rin = 0.5 * std::sqrt(o0[0] * o0[0] + o0[1] * o0[1] + o0[2] * o0[2]);
+  double       worst = 0;
+  for (const auto &q : ps) {
+    PetscReal om[3], os[3];
+    if (q.second.group != 0) continue;
+    GeometryGhostOffset(&gs, 0, periodic, q.second.x, os);
+    GeometryGhostOffset(&gm, 0, periodic, q.second.x, om);
+    worst = PetscMax(worst, std::fabs(std::sqrt(om[0] * om[0] + om[1] * om[1] + om[2] * om[2]) - std::sqrt(os[0] * os[0] + os[1] * os[1] + os[2] * os[2])));
+  }
+  PetscCall(PetscPrintf(comm, "icosphere offsets: inradius %.6g m, max ||off(mesh)| - |off(sphere)|| = %.3g <= 2 (R - r_in) = %.3g m\n", rin, worst, 2 * (R - rin)));
+  PetscCall(Check(comm, worst <= 2 * (R - rin) + 1e-12, "offset lengths within twice the Hausdorff distance of the sphere's"));
+  PetscCall(GeometryDestroy(&gs));
+  PetscCall(GeometryDestroy(&gm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TestModel(MPI_Comm comm)
+{
+  // Blender's cylinder with a cone, 2 m tall: 256 triangles, at dp = 0.08 m.
+  const std::string opts = "-sph_dp 0.08 -sph_objects m -m_shape mesh -m_kind fluid -m_file /usr/share/assimp/models/OBJ/empty_mat.obj -m_translate 0,0,1";
+  const double      dp   = 0.08;
+  Geometry          geo;
+  ParticleMap       all, serial;
+  PetscMPIInt       rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(BuildCase(comm, opts, &geo, all));
+  PetscCall(GeometryView(&geo, PETSC_VIEWER_STDOUT_(comm)));
+  const MeshInfo *m = MeshGetInfo(geo.obj[0].sh.mesh);
+  const double    N = (double)geo.count;
+  PetscCall(PetscPrintf(comm, "model: N dp^3 = %.6g, enclosed volume %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g\n", N * dp * dp * dp, m->volume, std::fabs(N * dp * dp * dp - m->volume), m->area * dp));
+  PetscCall(Check(comm, std::fabs(N * dp * dp * dp - m->volume) <= m->area * dp, "N dp^3 within A dp of the enclosed volume"));
+  PetscCall(Check(comm, IdsComplete(&geo, all), "global ids 0..N-1 once each"));
+  bool same = true;
+  if (rank == 0) {
+    Geometry g1;
+    PetscCall(BuildCase(PETSC_COMM_SELF, opts, &g1, serial));
+    same = serial == all;
+    PetscCall(GeometryDestroy(&g1));
+  }
+  PetscCall(Check(comm, same, "particles and ids equal those made on one rank"));
+  PetscCall(GeometryDestroy(&geo));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Set-up time: geometry (read, tree, count) and particles, for a fluid mesh of -test_file at
+// -sph_dp (see docs/validation.md).
+static PetscErrorCode TestSpeed(MPI_Comm comm)
+{
+  char           file[PETSC_MAX_PATH_LEN] = "";
+  PetscReal      dp = 0.01;
+  PetscLogDouble t0, t1;
+  Geometry       geo;
+  ParticleMap    all;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test_file", file, sizeof(file), NULL));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-test_dp", &dp, NULL));
+  PetscCall(PetscTime(&t0));
+  PetscCall(BuildCase(comm, "-sph_dp " + Num(dp) + " -sph_objects m -m_shape mesh -m_kind fluid -m_file " + file, &geo, all));
+  PetscCall(PetscTime(&t1));
+  PetscCall(PetscPrintf(comm, "speed: %" PetscInt64_FMT " triangles, %" PetscInt64_FMT " particles, set-up %.2f s\n", MeshGetInfo(geo.obj[0].sh.mesh)->triangles, geo.count, t1 - t0));
+  PetscCall(GeometryDestroy(&geo));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode RunTest(void)
+{
+  const char *const cases[] = {"box", "sphere", "model", "speed"};
+  char              test[32] = "box", buf[PETSC_MAX_PATH_LEN] = ".";
+  PetscInt          which;
+  PetscBool         found;
+
+  PetscFunctionBeginUser;
+  PetscCall(ErrorsSetUp());
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test_case", test, sizeof(test), NULL));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test_mesh_dir", buf, sizeof(buf), NULL));
+  dir = buf;
+  PetscCall(PetscEListFind(4, cases, test, &which, &found));
+  const MPI_Comm comm = PETSC_COMM_WORLD;
+  PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -test_case %s", test);
+  if (which == 0) PetscCall(TestBox(comm));
+  if (which == 1) PetscCall(TestSphere(comm));
+  if (which == 2) PetscCall(TestModel(comm));
+  if (which == 3) PetscCall(TestSpeed(comm));
+  PetscCall(PetscPrintf(comm, "%s\n", failed ? "FAIL" : "all checks passed"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  const int status = ErrorsExitStatus(RunTest());
+  if (status > 1) return status;
+  PetscCall(PetscFinalize());
+  return status ? status : (failed ? 1 : 0);
+}
