@@ -5,6 +5,9 @@ end in exactly the state of the same run done in one go.
   test_restart.py equal   --np 2 --np-restart 3 -- <mpiexec> <sph> <case options...>
   test_restart.py kill    --np 2 -- ...   (SIGKILL while writing a checkpoint, restart from latest)
   test_restart.py sigterm --np 2 -- ...   (SIGTERM: checkpoint and exit 0 within seconds)
+  test_restart.py same    --np 2 --replace OLD NEW -- ...   (no restart: the run with the
+                          argument OLD replaced by the arguments NEW (split at spaces), e.g.
+                          another options file, ends in exactly the state of the run as given)
 
 The case options must make a run of -ts_max_steps N deterministic; the script adds
 -ts_max_steps, -sph_output_dir and the checkpoint options.
@@ -23,11 +26,12 @@ import h5py
 import numpy as np
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-ap.add_argument("mode", choices=["equal", "kill", "sigterm"])
+ap.add_argument("mode", choices=["equal", "kill", "sigterm", "same"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=None)
 ap.add_argument("--steps", type=int, default=200)
 ap.add_argument("--dir", default="restart_test")
+ap.add_argument("--replace", nargs=2, metavar=("OLD", "NEW"), help="same: the argument OLD of the case is NEW (split at spaces) in the second run")
 argv = sys.argv[1:]
 if "--" not in argv:
     ap.error("give the command after --")
@@ -43,7 +47,7 @@ def check(ok, what):
         failed.append(what)
 
 
-def run(np_, outdir, *extra, expect=0):
+def run(np_, outdir, *extra, expect=0, case=case):
     args = [mpiexec, "-n", str(np_), sph, *case, "-sph_output_dir", outdir, *extra]
     print("+", " ".join(args), flush=True)
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -91,7 +95,12 @@ straight, split = os.path.join(base, "straight"), os.path.join(base, "split")
 n, half = a.steps, a.steps // 2
 run(a.np, straight, "-ts_max_steps", str(n))
 
-if a.mode == "equal":
+if a.mode == "same":
+    old, new = a.replace
+    check(old in case, f"the case has the argument {old}")
+    run(a.np, split, "-ts_max_steps", str(n), case=[w for c in case for w in (new.split() if c == old else [c])])
+    compare(straight, split, f"{new} instead of {old}")
+elif a.mode == "equal":
     run(a.np, split, "-ts_max_steps", str(half))
     check(os.path.exists(os.path.join(split, "checkpoint_000000.h5")), "a checkpoint at the end of the first half")
     run(a.np_restart or a.np, split, "-ts_max_steps", str(n), "-sph_restart", "latest")
