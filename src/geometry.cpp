@@ -128,7 +128,7 @@ static PetscErrorCode MeshSetUp(MPI_Comm comm, const GeometryObject *o, const Me
   PetscFunctionBeginUser;
   PetscCall(MeshRead(comm, o->name, sh->file, tf, &sh->mesh));
   const MeshInfo *m = MeshGetInfo(sh->mesh);
-  PetscCheck(m->closed, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed (%" PetscInt64_FMT " boundary edges, %" PetscInt64_FMT " edges of more than two triangles): a %s fills the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid" : sh->hollow ? "hollow wall lies outside" : "solid wall");
+  PetscCheck(m->closed, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed: %" PetscInt64_FMT " boundary edges (of one triangle), %" PetscInt64_FMT " edges of more than two triangles; a %s needs the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

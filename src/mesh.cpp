@@ -69,7 +69,11 @@ static std::string ReadSoup(const char file[], const MeshTransform *tf, std::vec
   Assimp::Importer imp;
   // Node transforms baked in, polygons split into triangles, lines and points set apart.
   const aiScene *sc = imp.ReadFile(file, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (!sc) return std::string("mesh file ") + file + ": unknown format or unreadable (assimp: " + imp.GetErrorString() + ")";
+  if (!sc) { // a file assimp parses that has no surface ends up in its check "No output meshes"
+    const std::string why = imp.GetErrorString();
+    if (why.find("No output meshes") != std::string::npos) return std::string("mesh file ") + file + " has no triangles (assimp: " + why + ")";
+    return std::string("mesh file ") + file + ": unknown format or unreadable (assimp: " + why + ")";
+  }
   std::map<Vec, PetscInt> index;
   for (unsigned m = 0; m < sc->mNumMeshes; m++) {
     const aiMesh         *me = sc->mMeshes[m];

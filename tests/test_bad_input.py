@@ -19,6 +19,20 @@ import sys
 D2 = ["-sph_dim", "2", "-column_box", "0,0,0.2,0.06"]
 D2OBJ = D2 + ["-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0.3429,0.142875", "-column_shape", "box", "-column_kind", "fluid"]
 
+# Mesh objects (-NAME_shape mesh): a closed tetrahedron, a lone triangle, an STL without
+# facets, a file of no mesh format; a rock of 2 cm in the small case's tank.
+MESH_DIR = os.path.abspath("bad_input_meshes")
+os.makedirs(MESH_DIR, exist_ok=True)
+TET = [((0, 0, 0), (0, 1, 0), (1, 0, 0)), ((0, 0, 0), (1, 0, 0), (0, 0, 1)), ((0, 0, 0), (0, 0, 1), (0, 1, 0)), ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
+for name, tris in (("tet.stl", TET), ("triangle.stl", TET[:1]), ("empty.stl", [])):
+    with open(os.path.join(MESH_DIR, name), "w") as f:
+        f.write("solid t\n" + "".join("facet normal 0 0 0\nouter loop\n" + "".join("vertex %g %g %g\n" % p for p in t) + "endloop\nendfacet\n" for t in tris) + "endsolid t\n")
+with open(os.path.join(MESH_DIR, "notes.dat"), "w") as f:
+    f.write("not a mesh\n")
+M = lambda name: os.path.join(MESH_DIR, name)
+OBJ3 = ["-sph_objects", "tank,column,rock", "-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0,0.3429,0.02286,0.142875", "-column_shape", "box", "-column_kind", "fluid", "-rock_shape", "mesh", "-rock_kind", "wall"]
+ROCK = OBJ3 + ["-rock_scale", "0.02", "-rock_translate", "0.25,0.001,0"]
+
 # (what, extra options, regular expression the message must match)
 TABLE = [
     ("misspelt option", ["-sph_dpp", "0.01"], r"unknown option -sph_dpp 0.01"),
@@ -67,6 +81,17 @@ TABLE = [
     ("a sphere in 2D", D2OBJ + ["-sph_objects", "tank,column,ball", "-ball_shape", "sphere", "-ball_kind", "wall", "-ball_center", "0.25,0.02", "-ball_radius", "0.01"], r"object ball: -ball_shape sphere has no 2D form"),
     ("a cylinder's length in 2D", D2OBJ + ["-sph_objects", "tank,column,post", "-post_shape", "cylinder", "-post_kind", "wall", "-post_center", "0.25,0.02", "-post_radius", "0.01", "-post_length", "0.1"], r"-post_length is not an option with -sph_dim 2"),
     ("a rotation axis in 2D", D2OBJ + ["-sph_objects", "tank,column,flap", "-flap_shape", "box", "-flap_kind", "wall", "-flap_box", "0.3,0.0,0.31,0.05", "-flap_motion", "rotation", "-flap_center", "0.3,0", "-flap_omega", "1", "-flap_axis", "0,1,0"], r"-flap_axis is not an option with -sph_dim 2"),
+    ("mesh file missing", ROCK + ["-rock_file", M("none.stl")], r"object rock: cannot read mesh file .*none.stl: No such file or directory"),
+    ("mesh of no known format", ROCK + ["-rock_file", M("notes.dat")], r"object rock: mesh file .*notes.dat: unknown format or unreadable \(assimp: No suitable reader"),
+    ("mesh without triangles", ROCK + ["-rock_file", M("empty.stl")], r"object rock: mesh file .*empty.stl has no triangles"),
+    ("open mesh as a solid", ROCK + ["-rock_file", M("triangle.stl")], r"object rock: mesh file .*triangle.stl is not closed: 3 boundary edges .*a solid wall needs the inside of a closed surface"),
+    ("open mesh as fluid", ROCK + ["-rock_file", M("triangle.stl"), "-rock_kind", "fluid"], r"object rock: mesh file .*triangle.stl is not closed: 3 boundary edges .*a fluid object needs"),
+    ("mesh scale of 2 values", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_scale", "1,2"], r"object rock: -rock_scale takes one factor or three \(x,y,z\), got 2 values"),
+    ("mesh rotation of 3 values", ROCK + ["-rock_file", M("tet.stl"), "-rock_rotate", "0,0,1"], r"object rock: -rock_rotate takes an axis and an angle in degrees, ax,ay,az,angle \(4 values\), got 3 values"),
+    ("mesh translation of 2 values", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_translate", "1,2"], r"object rock: -rock_translate takes x,y,z \(3 values\), got 2 values"),
+    ("hollow mesh with a lid", ROCK + ["-rock_file", M("tet.stl"), "-rock_hollow", "true", "-rock_lid", "true"], r"object rock: -rock_lid: a hollow mesh is closed by its own surface"),
+    ("mesh outside the domain", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_scale", "0.02", "-rock_translate", "10,10,10", "-sph_domain", "-0.1,-0.1,-0.1,0.5,0.1,0.3"], r"object rock \(mesh file .*tet.stl\) lies entirely outside -sph_domain"),
+    ("a mesh in 2D", D2OBJ + ["-sph_objects", "tank,column,rock", "-rock_shape", "mesh", "-rock_kind", "wall", "-rock_file", M("tet.stl")], r"object rock: -rock_shape mesh has no 2D form \(-sph_dim 2\)"),
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
 ]
 
