@@ -199,8 +199,12 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   if (o->kind != KIND_WALL) o->sh.hollow = PETSC_FALSE; // the built-in tank made fluid: a solid box
   if (o->kind == KIND_WALL && o->sh.type != SHAPE_BATHYMETRY) {
     PetscCall(PetscOptionsBool("-hollow", "A container: the wall is -NAME_layers lattice layers outside the surface (default false: filled)", NULL, o->sh.hollow, &o->sh.hollow, NULL));
-    if (o->sh.hollow && o->sh.type != SHAPE_SPHERE) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
-    PetscCheck(!o->sh.lid || o->sh.type != SHAPE_MESH, comm, SPH_ERR_INPUT, "object %s: -%slid: a hollow mesh is closed by its own surface, it has no lid", o->name, prefix);
+    if (o->sh.hollow && o->sh.type != SHAPE_SPHERE && o->sh.type != SHAPE_MESH) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
+    if (o->sh.type == SHAPE_MESH) {
+      PetscBool lid;
+      PetscCall(PetscOptionsHasName(NULL, prefix, "-lid", &lid));
+      PetscCheck(!lid, comm, SPH_ERR_INPUT, "object %s: -%slid: a mesh is closed by its own surface, it has no lid", o->name, prefix);
+    }
   }
   if (o->sh.hollow || o->sh.type == SHAPE_BATHYMETRY) {
     PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));

@@ -48,6 +48,9 @@ PETSC_OPTIONS = [
 # order of the rows in docs/options.md (first one to print an option places it).
 BED_FILE = "bed.txt"
 BED_TEXT = "# nx ny x0 y0 dx dy\n3 2 0.9 0 0.05 0.1\n0.01 0.02 0.03\n0.01 0.02 0.03\n"
+MESH_FILE = "part.stl"  # a tetrahedron
+MESH_TEXT = "solid t\n" + "".join("facet normal 0 0 0\nouter loop\n" + "".join("vertex %s\n" % v for v in t) + "endloop\nendfacet\n" for t in (
+    ("0 0 0", "0 1 0", "1 0 0"), ("0 0 0", "1 0 0", "0 0 1"), ("0 0 0", "0 0 1", "0 1 0"), ("1 0 0", "0 1 0", "0 0 1"))) + "endsolid t\n"
 SHOWCASE = [
     ("tank", "box", "wall", True, None, "none", ["shape box", "kind wall", "hollow true", "lid true", "layers 2", "box 0,0,0,0.1,0.1,0.1"]),
     ("water", "box", "fluid", False, None, None, ["shape box", "kind fluid", "box 0,0,0,0.05,0.05,0.05"]),
@@ -66,6 +69,8 @@ SHOWCASE = [
     ("bedslope", "bathymetry", "wall", False, "slope", "none", ["shape bathymetry", "profile slope", "region 0.2,0.2,0.3,0.3", "slope_start 0.25", "slope_angle 10"]),
     ("bedstep", "bathymetry", "wall", False, "step", "none", ["shape bathymetry", "profile step", "region 0.4,0.2,0.5,0.3", "step_x 0.45", "step_height 0.02"]),
     ("bedfile", "bathymetry", "wall", False, "file", "none", ["shape bathymetry", "profile file", "file " + BED_FILE]),
+    ("blob", "mesh", "fluid", False, None, None, ["shape mesh", "kind fluid", "file " + MESH_FILE, "scale 0.03", "rotate 0,0,1,30", "translate 0.3,0.2,0.1"]),
+    ("part", "mesh", "wall", True, None, "none", ["shape mesh", "kind wall", "hollow true", "file " + MESH_FILE, "scale 0.03", "translate 0.6,0.2,0.1"]),
 ]
 # One inlet and one outlet, clear of the objects: they read their options with their own name
 # as prefix. (name, list option, section title, options without the -NAME_ prefix)
@@ -73,7 +78,7 @@ INOUT = [
     ("inflow", "sph_inlets", "Inlet options", ["box 0.9,0.4,0.2,0.93,0.5,0.3", "velocity -0.1,0,0", "ramp 0.1"]),
     ("outflow", "sph_outlets", "Outlet options", ["box 0.95,0.4,0.2,1.0,0.5,0.3"]),
 ]
-SHAPES = ["box", "cylinder", "sphere", "bathymetry"]
+SHAPES = ["box", "cylinder", "sphere", "bathymetry", "mesh"]
 PROFILES = ["flat", "slope", "step", "file"]
 MOTIONS = ["none", "velocity", "sine", "rotation", "rotation_sine"]
 
@@ -105,6 +110,8 @@ def run_help(sph, extra=(), mpiexec=None):
     with tempfile.TemporaryDirectory(prefix="sph_options_doc_") as tmp:
         with open(os.path.join(tmp, BED_FILE), "w") as f:
             f.write(BED_TEXT)
+        with open(os.path.join(tmp, MESH_FILE), "w") as f:
+            f.write(MESH_TEXT)
         cmd = ([mpiexec, "-n", "1"] if mpiexec else []) + [os.path.abspath(sph), "-help", "-skip_petscrc"] + list(extra)
         try:
             p = subprocess.run(cmd, cwd=tmp, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
