@@ -17,6 +17,15 @@
 //              "nx ny x0 y0 dx dy", then ny rows of nx heights, row j at y0 + j dy, column i at
 //              x0 + i dx, interpolated bilinearly; '#' starts a comment; the region defaults to
 //              the grid).
+//   mesh       a closed triangle surface read from a CAD file, -NAME_file (STL ASCII or binary,
+//              OBJ, PLY or another format assimp reads; mesh.h), placed by -NAME_scale (one
+//              factor, or x,y,z), then -NAME_rotate ax,ay,az,angle (right-handed about the axis
+//              through the origin, degrees), then -NAME_translate x,y,z. STL keeps single
+//              precision: give exact coordinates as integers (e.g. mm, -NAME_scale 0.001). A
+//              fluid or a solid wall fills the inside (sites within 1e-6 dp of the surface
+//              count as inside); a hollow wall is the sites within -NAME_layers dp outside the
+//              surface (Euclidean: rounded at the edges and corners a hollow box makes square);
+//              it has no lid. The mesh must be closed; 3D only.
 // -NAME_kind fluid|wall (a bathymetry is a wall); a wall with -NAME_motion (motion.h) is a
 // moving wall, KIND_MOVING. Solid shapes are filled. A wall with -NAME_hollow true is a
 // container: its wall is -NAME_layers (default 3) lattice layers outside the given surface
@@ -88,6 +97,6 @@ PetscErrorCode GeometryDestroy(Geometry *geo);
 // The vector from wall site x of object `group` to its mirror image across the object's
 // fluid-side surface (the mDBC ghost node, boundary.h): twice the way to the nearest point of
 // a container's inner surface (diagonal at its corners and edges), of a solid's surface, or of
-// a bed's tangent plane. A box's faces across a periodic direction are not surfaces. Zero for
-// a fluid object.
+// a bed's tangent plane, or of a mesh (equally near faces taken in a box's order, mesh.h). A
+// box's faces across a periodic direction are not surfaces. Zero for a fluid object.
 void GeometryGhostOffset(const Geometry *geo, PetscInt group, const PetscBool periodic[3], const PetscReal x[3], PetscReal off[3]);
