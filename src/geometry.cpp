@@ -12,6 +12,7 @@
 #include <vector>
 
 static const char *const Kinds[]       = {"fluid", "wall", NULL}; // a wall with a motion becomes KIND_MOVING
+static const char *const Sides[]       = {"none", "front", "back", NULL}; // mesh walls: Shape.side 0, 1, -1
 
 // The embedded default: Martin & Moyce's n^2 = 2 column (a = 2.25 in) in a narrow 3D tank.
 static const PetscReal default_a = 0.05715;
@@ -128,7 +129,8 @@ static PetscErrorCode MeshSetUp(MPI_Comm comm, const GeometryObject *o, const Me
   PetscFunctionBeginUser;
   PetscCall(MeshRead(comm, o->name, sh->file, tf, &sh->mesh));
   const MeshInfo *m = MeshGetInfo(sh->mesh);
-  PetscCheck(m->closed, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed: %" PetscInt64_FMT " boundary edges (of one triangle), %" PetscInt64_FMT " edges of more than two triangles; a %s needs the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall");
+  PetscCheck(!sh->side || m->oriented, comm, SPH_ERR_INPUT, "object %s: mesh file %s: its triangles' orientations disagree, so -%s_side has no front or back", o->name, sh->file, o->name);
+  PetscCheck(m->closed || sh->side, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed: %" PetscInt64_FMT " boundary edges (of one triangle), %" PetscInt64_FMT " edges of more than two triangles; a %s needs the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall (or -NAME_side front|back for a wall on one side)");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -201,12 +203,16 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCall(PetscOptionsBool("-hollow", "A container: the wall is -NAME_layers lattice layers outside the surface (default false: filled)", NULL, o->sh.hollow, &o->sh.hollow, NULL));
     if (o->sh.hollow && o->sh.type != SHAPE_SPHERE && o->sh.type != SHAPE_MESH) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
     if (o->sh.type == SHAPE_MESH) {
+      PetscInt  side = o->sh.side < 0 ? 2 : o->sh.side;
       PetscBool lid;
+      PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-side", "A wall -NAME_layers thick on one side of the surface, which may be open: front (where the triangles' normals point, by the right-hand rule of their vertices) or back (default none: filled or hollow, a closed surface)", Sides, 3, &side, PETSC_FALSE));
+      o->sh.side = side == 2 ? -1 : side;
+      PetscCheck(!o->sh.side || !o->sh.hollow, comm, SPH_ERR_INPUT, "object %s: -%sside %s and -%shollow true exclude each other: a hollow wall lies outside a closed surface, -%sside on one side of any", o->name, prefix, Sides[side], prefix, prefix);
       PetscCall(PetscOptionsHasName(NULL, prefix, "-lid", &lid));
       PetscCheck(!lid, comm, SPH_ERR_INPUT, "object %s: -%slid: a mesh is closed by its own surface, it has no lid", o->name, prefix);
     }
   }
-  if (o->sh.hollow || o->sh.type == SHAPE_BATHYMETRY) {
+  if (o->sh.hollow || o->sh.side || o->sh.type == SHAPE_BATHYMETRY) {
     PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));
     PetscCheck(o->sh.layers >= 1, comm, SPH_ERR_INPUT, "object %s: -%slayers %" PetscInt_FMT " must be at least 1", o->name, prefix, o->sh.layers);
   }

@@ -119,7 +119,9 @@ static void Build(const std::vector<double> &xyz, const std::vector<PetscInt> &t
   for (size_t i = 0; i < xyz.size(); i += 3) pts.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
   for (size_t t = 0; t < tri.size(); t += 3) polys.push_back({(size_t)tri[t], (size_t)tri[t + 1], (size_t)tri[t + 2]});
   CountEdges(tri, &m->info);
-  PMP::orient_polygon_soup(pts, polys);
+  // The file's orientation is kept where it is consistent: it says which side is the front.
+  m->info.oriented = PMP::is_polygon_soup_a_polygon_mesh(polys) ? PETSC_TRUE : PETSC_FALSE;
+  if (!m->info.oriented) PMP::orient_polygon_soup(pts, polys);
   PMP::polygon_soup_to_polygon_mesh(pts, polys, m->tm);
   const bool closed = m->info.boundary_edges == 0 && m->info.nonmanifold == 0 && CGAL::is_closed(m->tm);
   m->info.closed    = closed ? PETSC_TRUE : PETSC_FALSE;
@@ -240,13 +242,16 @@ static bool TieBefore(const Vec &a, const Vec &b)
   return false;
 }
 
-void MeshGhostOffset(const MeshSurface *m, const PetscReal x[3], PetscReal off[3])
+// The offset 2 (q - x) to the nearest surface point q, and the sum of the unit normals of the
+// faces that q lies on (within round-off), for the side of x. The tree's nearest distance
+// bounds the candidates; each is measured again by TriangleOffset, so that ties are exact and
+// are broken by TieBefore, not by the tree's order.
+static Vec Nearest(const MeshSurface *m, const PetscReal x[3], Vec *normals)
 {
-  // The tree's nearest distance bounds the candidates; each is measured again by
-  // TriangleOffset, so that ties are exact and are broken by TieBefore, not by the tree's order.
   const Vec    X = {x[0], x[1], x[2]};
   const double r = std::sqrt(m->tree.squared_distance(Point(x[0], x[1], x[2]))) * (1 + 1e-9) + 1e-12 * (1 + std::fabs(x[0]) + std::fabs(x[1]) + std::fabs(x[2]));
   std::vector<TriMesh::Face_index> near;
+  std::vector<Vec>                 offs;
   m->tree.all_intersected_primitives(K::Iso_cuboid_3(x[0] - r, x[1] - r, x[2] - r, x[0] + r, x[1] + r, x[2] + r), std::back_inserter(near));
   Vec    best{};
   double best2 = -1;
@@ -254,7 +259,32 @@ void MeshGhostOffset(const MeshSurface *m, const PetscReal x[3], PetscReal off[3
     const Vec   *c  = &m->corner[3 * f.idx()];
     const Vec    o  = TriangleOffset(c[0], c[1], c[2], X);
     const double o2 = Dot(o, o);
+    offs.push_back(o);
     if (best2 < 0 || o2 < best2 || (o2 == best2 && TieBefore(o, best))) best = o, best2 = o2;
   }
-  for (int d = 0; d < 3; d++) off[d] = best[d];
+  *normals = {0, 0, 0};
+  for (size_t i = 0; i < near.size(); i++) {
+    const Vec *c = &m->corner[3 * near[i].idx()], n = Cross(Sub(c[1], c[0]), Sub(c[2], c[0]));
+    const Vec  d = Sub(offs[i], best);
+    if (Dot(d, d) > 1e-20 * (best2 + Dot(c[0], c[0]))) continue; // another nearest point
+    const double nn = std::sqrt(Dot(n, n));
+    for (int k = 0; k < 3 && nn > 0; k++) (*normals)[k] += n[k] / nn;
+  }
+  return best;
+}
+
+void MeshGhostOffset(const MeshSurface *m, const PetscReal x[3], PetscReal off[3])
+{
+  Vec       n;
+  const Vec o = Nearest(m, x, &n);
+  for (int d = 0; d < 3; d++) off[d] = o[d];
+}
+
+bool MeshOnSide(const MeshSurface *m, const PetscReal p[3], PetscInt side, PetscReal t, PetscReal tol)
+{
+  if (!MeshNear(m, p, t + tol)) return false;
+  Vec          n;
+  const Vec    o = Nearest(m, p, &n);
+  const double s = -Dot(o, n); // (p - q) . n, up to the factor 2
+  return Dot(o, o) <= 4 * tol * tol || (side > 0 ? s > 0 : s < 0);
 }

@@ -153,6 +153,7 @@ bool ShapeHolds(const Shape *o, PetscReal dp, const PetscReal p[3])
     return p[2] > f - t + tol && p[2] <= f + tol; // exactly `layers` sites per column
   }
   if (o->type == SHAPE_MESH) { // a container's wall: within layers dp outside the surface
+    if (o->side) return MeshOnSide(o->mesh, p, o->side, t, tol);
     if (!o->hollow) return MeshHolds(o->mesh, p, tol);
     return MeshNear(o->mesh, p, t + tol) && !MeshHolds(o->mesh, p, tol);
   }
@@ -207,8 +208,8 @@ void ShapeExtent(const Shape *o, PetscReal dp, PetscReal e[6])
   } break;
   case SHAPE_MESH:
     for (PetscInt d = 0; d < 3; d++) {
-      e[d]     = MeshGetInfo(o->mesh)->bbox[d] - grow;
-      e[d + 3] = MeshGetInfo(o->mesh)->bbox[d + 3] + grow;
+      e[d]     = MeshGetInfo(o->mesh)->bbox[d] - (o->side ? t : grow);
+      e[d + 3] = MeshGetInfo(o->mesh)->bbox[d + 3] + (o->side ? t : grow);
     }
     break;
   }
@@ -336,6 +337,7 @@ PetscErrorCode ShapeDescribe(const Shape *o, char buf[], size_t len)
   } break;
   }
   if (o->type == SHAPE_BATHYMETRY) PetscCall(PetscSNPrintf(wall, sizeof(wall), ", %" PetscInt_FMT " layers", o->layers));
+  else if (o->side) PetscCall(PetscSNPrintf(wall, sizeof(wall), ", %" PetscInt_FMT " layers on its %s", o->layers, o->side > 0 ? "front" : "back"));
   else if (o->hollow) {
     const char *ends = o->type == SHAPE_SPHERE || o->type == SHAPE_MESH ? "" : o->type == SHAPE_BOX ? (o->lid ? ", closed top" : ", open top") : (o->lid ? ", closed at both ends" : ", open at the far end");
     PetscCall(PetscSNPrintf(wall, sizeof(wall), ", hollow, %" PetscInt_FMT " layers%s", o->layers, ends));

@@ -8,6 +8,10 @@
 //   sphere  an icosphere's particles: their count within A dp / dp^3 of the sphere object's and
 //           of the mesh's enclosed volume; its offsets within the Hausdorff distance of the
 //           polyhedron to the sphere, 2 (R - r_in), of the sphere's;
+//   sheet   an open rectangle (normals up) as a wall 3 layers on its back and on its front:
+//           under the rectangle the bed of a flat bathymetry at its height (the same sites, its
+//           offsets to 1e-12 m), all below (above) it, the count within A dp / dp^3 of the
+//           layer's volume with its rounded rim, A t + P pi t^2 / 4 + 2 pi t^3 / 3;
 //   model   a model of Debian's assimp-testmodels (a Blender OBJ) filled with fluid: N dp^3
 //           within A dp of its enclosed volume, the same particles on every rank count;
 //   speed   the set-up time of a fine icosphere filled with fluid (printed, not checked).
@@ -15,6 +19,7 @@
 #include "geometry_cases.h"
 #include <petsctime.h>
 #include <algorithm>
+#include <array>
 
 static std::string dir = ".";
 
@@ -137,6 +142,46 @@ static PetscErrorCode TestSphere(MPI_Comm comm)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscErrorCode TestSheet(MPI_Comm comm)
+{
+  const double      z0 = 0.0503, dp = 0.01, t = 3 * dp, pi = PETSC_PI, Ar = 0.3 * 0.1, P = 0.8;
+  const double      V = Ar * t + P * pi * t * t / 4 + 2 * pi * t * t * t / 3, A = 2 * Ar + P * t * (1 + pi / 2) + 3 * pi * t * t;
+  const std::string D = "-sph_dp 0.01 -sph_objects s,f -f_shape box -f_kind fluid -f_box 0.1,0.03,0.1,0.2,0.07,0.15 ";
+  const PetscBool   periodic[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
+  Geometry          gb, gm;
+  ParticleMap       pb, pm;
+
+  PetscFunctionBeginUser;
+  PetscCall(BuildCase(comm, D + "-s_shape bathymetry -s_region 0,0,0.3,0.1 -s_profile flat -s_z0 0.0503", &gb, pb));
+  for (int front = 0; front < 2; front++) {
+    PetscCall(BuildCase(comm, D + "-s_kind wall -s_shape mesh -s_scale 1e-4 -s_file " + dir + "/mesh_sheet.stl -s_side " + (front ? "front" : "back"), &gm, pm));
+    std::vector<std::array<PetscReal, 3>> under, bed;
+    bool                                  side = true;
+    double                                worst = 0;
+    for (const auto &q : pm) {
+      const Particle &p = q.second;
+      if (p.group != 0) continue;
+      side = side && (front ? p.x[2] > z0 : p.x[2] < z0);
+      if (p.x[0] < 0 || p.x[0] > 0.3 || p.x[1] < 0 || p.x[1] > 0.1) continue;
+      under.push_back({p.x[0], p.x[1], p.x[2]});
+      PetscReal om[3], ob[3];
+      GeometryGhostOffset(&gm, 0, periodic, p.x, om);
+      GeometryGhostOffset(&gb, 0, periodic, p.x, ob);
+      for (PetscInt d = 0; d < 3; d++) worst = PetscMax(worst, std::fabs(om[d] - ob[d]));
+    }
+    for (const auto &q : pb)
+      if (q.second.group == 0) bed.push_back({q.second.x[0], q.second.x[1], q.second.x[2]});
+    const double N = (double)gm.obj[0].count;
+    PetscCall(PetscPrintf(comm, "sheet, 3 layers on its %s: N = %.0f, N dp^3 = %.6g, layer with rim %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g; %zu over the rectangle (the bed: %zu), their offsets within %.3g m of the bed's\n", front ? "front" : "back", N, N * dp * dp * dp, V, std::fabs(N * dp * dp * dp - V), A * dp, under.size(), bed.size(), worst));
+    PetscCall(Check(comm, side && N > 0, front ? "every particle above the sheet (its front)" : "every particle below the sheet (its back)"));
+    PetscCall(Check(comm, std::fabs(N * dp * dp * dp - V) <= A * dp, "count within A dp of the layer's volume"));
+    if (!front) PetscCall(Check(comm, under == bed && worst <= 1e-12, "under the sheet: the flat bed's sites, its offsets to 1e-12 m"));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  PetscCall(GeometryDestroy(&gb));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode TestModel(MPI_Comm comm)
 {
   // Blender's cylinder with a cone, 2 m tall: 256 triangles, at dp = 0.08 m.
@@ -190,7 +235,7 @@ static PetscErrorCode TestSpeed(MPI_Comm comm)
 
 static PetscErrorCode RunTest(void)
 {
-  const char *const cases[] = {"box", "sphere", "model", "speed"};
+  const char *const cases[] = {"box", "sphere", "model", "speed", "sheet"};
   char              test[32] = "box", buf[PETSC_MAX_PATH_LEN] = ".";
   PetscInt          which;
   PetscBool         found;
@@ -200,13 +245,14 @@ static PetscErrorCode RunTest(void)
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_case", test, sizeof(test), NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_mesh_dir", buf, sizeof(buf), NULL));
   dir = buf;
-  PetscCall(PetscEListFind(4, cases, test, &which, &found));
+  PetscCall(PetscEListFind(5, cases, test, &which, &found));
   const MPI_Comm comm = PETSC_COMM_WORLD;
   PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -test_case %s", test);
   if (which == 0) PetscCall(TestBox(comm));
   if (which == 1) PetscCall(TestSphere(comm));
   if (which == 2) PetscCall(TestModel(comm));
   if (which == 3) PetscCall(TestSpeed(comm));
+  if (which == 4) PetscCall(TestSheet(comm));
   PetscCall(PetscPrintf(comm, "%s\n", failed ? "FAIL" : "all checks passed"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -3,10 +3,12 @@
 
   make_stl.py box XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX OUT.stl [--binary]
   make_stl.py sphere CX,CY,CZ,R OUT.stl [--level L] [--binary]
+  make_stl.py sheet XMIN,YMIN,XMAX,YMAX,Z OUT.stl [--binary]
 
 box: 12 triangles, each face split along one diagonal. sphere: an icosahedron whose triangles
-are split L times into four (20 * 4^L triangles), every vertex on the sphere. Normals point
-outwards, vertices go counter-clockwise seen from outside. STL stores single-precision floats:
+are split L times into four (20 * 4^L triangles), every vertex on the sphere. sheet: an open
+horizontal rectangle of 2 triangles, its normals up (+z). Normals point outwards, vertices go
+counter-clockwise seen from outside (from above). STL stores single-precision floats:
 coordinates that must be exact (a box on given planes) should be exact in float, e.g. integers
 in millimetres, read with -NAME_scale 0.001.
 """
@@ -39,6 +41,11 @@ def sphere(c, r, level):
     return [tuple(tuple(c[d] + r * p[d] for d in range(3)) for p in tri) for tri in tris]
 
 
+def sheet(v):
+    x0, y0, x1, y1, z = v
+    return [((x0, y0, z), (x1, y0, z), (x1, y1, z)), ((x0, y0, z), (x1, y1, z), (x0, y1, z))]
+
+
 def normal(t):
     a, b, c = t
     u = [b[d] - a[d] for d in range(3)]
@@ -67,16 +74,18 @@ def write(path, tris, binary):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("shape", choices=["box", "sphere"])
-    ap.add_argument("values", help="box: xmin,ymin,zmin,xmax,ymax,zmax; sphere: cx,cy,cz,r")
+    ap.add_argument("shape", choices=["box", "sphere", "sheet"])
+    ap.add_argument("values", help="box: xmin,ymin,zmin,xmax,ymax,zmax; sphere: cx,cy,cz,r; sheet: xmin,ymin,xmax,ymax,z")
     ap.add_argument("out")
     ap.add_argument("--level", type=int, default=3, help="sphere: subdivisions of the icosahedron (default 3: 1280 triangles)")
     ap.add_argument("--binary", action="store_true", help="binary STL (default ASCII)")
     a = ap.parse_args()
     v = [float(x) for x in a.values.split(",")]
-    if len(v) != (6 if a.shape == "box" else 4):
-        sys.exit(f"make_stl.py: {a.shape} takes {6 if a.shape == 'box' else 4} values, got {len(v)}")
-    write(a.out, box(v) if a.shape == "box" else sphere(v[:3], v[3], a.level), a.binary)
+    need = {"box": 6, "sphere": 4, "sheet": 5}[a.shape]
+    if len(v) != need:
+        sys.exit(f"make_stl.py: {a.shape} takes {need} values, got {len(v)}")
+    tris = {"box": lambda: box(v), "sphere": lambda: sphere(v[:3], v[3], a.level), "sheet": lambda: sheet(v)}[a.shape]()
+    write(a.out, tris, a.binary)
 
 
 if __name__ == "__main__":

@@ -70,7 +70,7 @@ SHOWCASE = [
     ("bedstep", "bathymetry", "wall", False, "step", "none", ["shape bathymetry", "profile step", "region 0.4,0.2,0.5,0.3", "step_x 0.45", "step_height 0.02"]),
     ("bedfile", "bathymetry", "wall", False, "file", "none", ["shape bathymetry", "profile file", "file " + BED_FILE]),
     ("blob", "mesh", "fluid", False, None, None, ["shape mesh", "kind fluid", "file " + MESH_FILE, "scale 0.03", "rotate 0,0,1,30", "translate 0.3,0.2,0.1"]),
-    ("part", "mesh", "wall", True, None, "none", ["shape mesh", "kind wall", "hollow true", "file " + MESH_FILE, "scale 0.03", "translate 0.6,0.2,0.1"]),
+    ("part", "mesh", "wall", False, None, "none", ["shape mesh", "kind wall", "side back", "file " + MESH_FILE, "scale 0.03", "translate 0.6,0.2,0.1"]),
 ]
 # One inlet and one outlet, clear of the objects: they read their options with their own name
 # as prefix. (name, list option, section title, options without the -NAME_ prefix)

@@ -25,7 +25,11 @@
 //              fluid or a solid wall fills the inside (sites within 1e-6 dp of the surface
 //              count as inside); a hollow wall is the sites within -NAME_layers dp outside the
 //              surface (Euclidean: rounded at the edges and corners a hollow box makes square);
-//              it has no lid. The mesh must be closed; 3D only.
+//              it has no lid. The mesh must be closed, but for a wall with -NAME_side front
+//              or back: the sites within -NAME_layers dp of the surface on that side (front:
+//              where the normals point, by the right-hand rule of each triangle's vertices),
+//              for open surfaces such as terrain; the file's triangles must agree in
+//              orientation. 3D only.
 // -NAME_kind fluid|wall (a bathymetry is a wall); a wall with -NAME_motion (motion.h) is a
 // moving wall, KIND_MOVING. Solid shapes are filled. A wall with -NAME_hollow true is a
 // container: its wall is -NAME_layers (default 3) lattice layers outside the given surface

@@ -21,6 +21,7 @@ typedef struct {
   PetscInt64 boundary_edges; // edges of one triangle only (0: closed)
   PetscInt64 nonmanifold;    // edges of more than two triangles
   PetscBool  closed;         // no such edges, and a manifold surface: it has an inside
+  PetscBool  oriented;       // the file's triangles agree in orientation (kept as they are)
   PetscReal  bbox[6];        // xmin,ymin,zmin,xmax,ymax,zmax after the transform [m]
   PetscReal  area;           // [m^2]
   PetscReal  volume;         // enclosed volume (closed meshes; else 0) [m^3]
@@ -28,7 +29,9 @@ typedef struct {
 
 // Reads file on rank 0, transforms it and builds the tree on every rank. Errors (the same on
 // every rank) name the object and the file: unreadable, an unknown format, no triangles.
-// Vertices that are equal after reading are one vertex, so a closed STL is closed here.
+// Vertices that are equal after reading are one vertex, so a closed STL is closed here. A
+// closed mesh is turned to face outwards; an open one keeps the file's orientation if its
+// triangles agree.
 PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, MeshSurface **mesh);
 PetscErrorCode MeshDestroy(MeshSurface **mesh);
 const MeshInfo *MeshGetInfo(const MeshSurface *mesh);
@@ -36,6 +39,11 @@ const MeshInfo *MeshGetInfo(const MeshSurface *mesh);
 bool MeshHolds(const MeshSurface *mesh, const PetscReal p[3], PetscReal tol);
 // Whether some point of the surface lies within distance r of p.
 bool MeshNear(const MeshSurface *mesh, const PetscReal p[3], PetscReal r);
+// Whether p lies within distance t of the surface on its front (side = 1: where the normals
+// of the faces nearest to p point, the normals by the right-hand rule of the file's vertex
+// order) or back (side = -1), or within tol of it. Near an open mesh's border a nearest point
+// on the border counts by its face's normal: the layer ends in a rounded rim.
+bool MeshOnSide(const MeshSurface *mesh, const PetscReal p[3], PetscInt side, PetscReal t, PetscReal tol);
 // off = 2 (q - x), q the surface point nearest to x (the mDBC ghost offset). Of several equally
 // near points the one whose offset points most along x, then y, then z, towards -x before +x:
 // the order in which a built-in box takes its faces, so a box read from a file gives the same.

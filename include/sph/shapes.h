@@ -39,6 +39,7 @@ typedef struct {
   Bathymetry    bed;
   char          file[PETSC_MAX_PATH_LEN]; // mesh: the CAD file
   MeshSurface  *mesh;      // mesh: the surface after the transform (closed: it has an inside)
+  PetscInt      side;      // mesh walls: 0 filled or hollow; 1 (-1): layers on the front (back)
 } Shape;
 
 // A site closer than this (in units of dp) to a surface counts as inside: surfaces on lattice
