@@ -148,6 +148,34 @@ static PetscErrorCode ForceOptions(PetscOptionItems *PetscOptionsObject, PetscIn
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// A wall's form (within the object's options block): hollow, lid, a mesh's side, layers.
+static PetscErrorCode WallOptions(PetscOptionItems *PetscOptionsObject, GeometryObject *o)
+{
+  const MPI_Comm comm   = PetscOptionsObject->comm;
+  const char    *prefix = PetscOptionsObject->prefix;
+
+  PetscFunctionBeginUser;
+  if (o->kind != KIND_WALL) o->sh.hollow = PETSC_FALSE; // the built-in tank made fluid: a solid box
+  if (o->kind == KIND_WALL && o->sh.type != SHAPE_BATHYMETRY) {
+    PetscCall(PetscOptionsBool("-hollow", "A container: the wall is -NAME_layers lattice layers outside the surface (default false: filled)", NULL, o->sh.hollow, &o->sh.hollow, NULL));
+    if (o->sh.hollow && o->sh.type != SHAPE_SPHERE && o->sh.type != SHAPE_MESH) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
+    if (o->sh.type == SHAPE_MESH) {
+      PetscInt  side = o->sh.side < 0 ? 2 : o->sh.side;
+      PetscBool lid;
+      PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-side", "A wall -NAME_layers thick on one side of the surface, which may be open: front (where the triangles' normals point, by the right-hand rule of their vertices) or back (default none: filled or hollow, a closed surface)", Sides, 3, &side, PETSC_FALSE));
+      o->sh.side = side == 2 ? -1 : side;
+      PetscCheck(!o->sh.side || !o->sh.hollow, comm, SPH_ERR_INPUT, "object %s: -%sside %s and -%shollow true exclude each other: a hollow wall lies outside a closed surface, -%sside on one side of any", o->name, prefix, Sides[side], prefix, prefix);
+      PetscCall(PetscOptionsHasName(NULL, prefix, "-lid", &lid));
+      PetscCheck(!lid, comm, SPH_ERR_INPUT, "object %s: -%slid: a mesh is closed by its own surface, it has no lid", o->name, prefix);
+    }
+  }
+  if (o->sh.hollow || o->sh.side || o->sh.type == SHAPE_BATHYMETRY) {
+    PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));
+    PetscCheck(o->sh.layers >= 1, comm, SPH_ERR_INPUT, "object %s: -%slayers %" PetscInt_FMT " must be at least 1", o->name, prefix, o->sh.layers);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 // Reads object o's options (prefix "NAME_"). builtin: o holds the default dam break's values,
 // so nothing is required.
 static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, GeometryObject *o, PetscBool builtin)
@@ -198,24 +226,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCall(MeshOptions(PetscOptionsObject, o->name, geo->dim, &o->sh, &tf));
     break;
   }
-  if (o->kind != KIND_WALL) o->sh.hollow = PETSC_FALSE; // the built-in tank made fluid: a solid box
-  if (o->kind == KIND_WALL && o->sh.type != SHAPE_BATHYMETRY) {
-    PetscCall(PetscOptionsBool("-hollow", "A container: the wall is -NAME_layers lattice layers outside the surface (default false: filled)", NULL, o->sh.hollow, &o->sh.hollow, NULL));
-    if (o->sh.hollow && o->sh.type != SHAPE_SPHERE && o->sh.type != SHAPE_MESH) PetscCall(PetscOptionsBool("-lid", "Close the container's top (box: +z; cylinder: the far end) (default false: open)", NULL, o->sh.lid, &o->sh.lid, NULL));
-    if (o->sh.type == SHAPE_MESH) {
-      PetscInt  side = o->sh.side < 0 ? 2 : o->sh.side;
-      PetscBool lid;
-      PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-side", "A wall -NAME_layers thick on one side of the surface, which may be open: front (where the triangles' normals point, by the right-hand rule of their vertices) or back (default none: filled or hollow, a closed surface)", Sides, 3, &side, PETSC_FALSE));
-      o->sh.side = side == 2 ? -1 : side;
-      PetscCheck(!o->sh.side || !o->sh.hollow, comm, SPH_ERR_INPUT, "object %s: -%sside %s and -%shollow true exclude each other: a hollow wall lies outside a closed surface, -%sside on one side of any", o->name, prefix, Sides[side], prefix, prefix);
-      PetscCall(PetscOptionsHasName(NULL, prefix, "-lid", &lid));
-      PetscCheck(!lid, comm, SPH_ERR_INPUT, "object %s: -%slid: a mesh is closed by its own surface, it has no lid", o->name, prefix);
-    }
-  }
-  if (o->sh.hollow || o->sh.side || o->sh.type == SHAPE_BATHYMETRY) {
-    PetscCall(PetscOptionsInt("-layers", "Wall thickness in lattice layers (default 3)", NULL, o->sh.layers, &o->sh.layers, NULL));
-    PetscCheck(o->sh.layers >= 1, comm, SPH_ERR_INPUT, "object %s: -%slayers %" PetscInt_FMT " must be at least 1", o->name, prefix, o->sh.layers);
-  }
+  PetscCall(WallOptions(PetscOptionsObject, o));
   PetscCall(ForceOptions(PetscOptionsObject, geo->dim, o));
   PetscOptionsEnd();
 
