@@ -1,7 +1,7 @@
 // Geometry objects read from CAD files (-NAME_shape mesh). -test_case selects:
 //   box     a box written as STL (ASCII, binary, and a unit file scaled, rotated and translated)
 //           makes the same particles, ids and positions, as the -NAME_shape box of the same
-//           faces; its enclosed volume is the box's and N dp^3 within A dp of it; the mDBC
+//           faces, also as a moving wall carving a fluid; its enclosed volume is the box's and N dp^3 within A dp of it; the mDBC
 //           offsets of the solid box and of the container equal the built-in box's to 1e-12 m,
 //           ties between faces included (mesh.h); the container's count is the Steiner volume
 //           of its rounded shell within A dp;
@@ -79,6 +79,15 @@ static PetscErrorCode TestBox(MPI_Comm comm)
     PetscCall(BuildCase(comm, "-sph_dp 0.01 -sph_objects s -s_kind fluid -s_shape mesh -s_file " + dir + "/mesh_unit.stl -s_scale 0.1 -s_rotate 0,0,1,90 -s_translate 0.103,0.002,0.001", &gm, pm));
     PetscCall(PetscPrintf(comm, "scaled, rotated, translated file: N = %" PetscInt64_FMT " (box object %" PetscInt64_FMT ")\n", gm.count, gb.count));
     PetscCall(Check(comm, !pm.empty() && pm == pb, "scale, rotate (about z by 90 degrees), translate: the box object's particles"));
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  { // a moving wall carving a fluid box: the same particles, velocities and densities included
+    const std::string c = "-sph_dp 0.01 -sph_objects s,f -f_shape box -f_kind fluid -f_box 0.15,0,0,0.3,0.1,0.1 -s_kind wall -s_motion velocity -s_velocity 0.1,0,0 ";
+    PetscCall(BuildCase(comm, c + box, &gb, pb));
+    PetscCall(BuildCase(comm, c + mesh + ".stl", &gm, pm));
+    PetscCall(PetscPrintf(comm, "moving wall carving a fluid: %" PetscInt64_FMT " wall particles, %" PetscInt64_FMT " fluid sites carved (box object: %" PetscInt64_FMT ", %" PetscInt64_FMT ")\n", gm.obj[0].count, gm.obj[1].carved, gb.obj[0].count, gb.obj[1].carved));
+    PetscCall(Check(comm, !pm.empty() && pm == pb && gm.obj[0].kind == KIND_MOVING && gm.obj[1].carved == gb.obj[1].carved && gb.obj[1].carved > 0, "a moving mesh wall carving a fluid: the box object's particles"));
     PetscCall(GeometryDestroy(&gb));
     PetscCall(GeometryDestroy(&gm));
   }
