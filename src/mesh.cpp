@@ -188,17 +188,20 @@ PetscErrorCode MeshDestroy(MeshSurface **mesh)
 
 const MeshInfo *MeshGetInfo(const MeshSurface *mesh) { return &mesh->info; }
 
-bool MeshNear(const MeshSurface *m, const PetscReal p[3], PetscReal r)
-{
-  const K::Iso_cuboid_3 box(p[0] - r, p[1] - r, p[2] - r, p[0] + r, p[1] + r, p[2] + r);
-  return m->tree.do_intersect(box) && m->tree.squared_distance(Point(p[0], p[1], p[2])) <= r * r;
-}
+// Whether some point of the surface lies within distance r of p: the tree stops at the first
+// triangle the ball touches.
+static bool Within(const MeshSurface *m, const PetscReal p[3], PetscReal r) { return m->tree.do_intersect(K::Sphere_3(Point(p[0], p[1], p[2]), r * r)); }
 
 bool MeshHolds(const MeshSurface *m, const PetscReal p[3], PetscReal tol)
 {
   for (int d = 0; d < 3; d++)
     if (p[d] < m->info.bbox[d] - tol || p[d] > m->info.bbox[d + 3] + tol) return false;
-  return (*m->side)(Point(p[0], p[1], p[2])) != CGAL::ON_UNBOUNDED_SIDE || MeshNear(m, p, tol);
+  return (*m->side)(Point(p[0], p[1], p[2])) != CGAL::ON_UNBOUNDED_SIDE || Within(m, p, tol);
+}
+
+bool MeshShellHolds(const MeshSurface *m, const PetscReal p[3], PetscReal t, PetscReal tol)
+{
+  return Within(m, p, t + tol) && !Within(m, p, tol) && (*m->side)(Point(p[0], p[1], p[2])) == CGAL::ON_UNBOUNDED_SIDE;
 }
 
 // 2 (q - x) for q the point of triangle (a, b, c) nearest to x. Within the triangle q is x's
@@ -252,7 +255,7 @@ static Vec Nearest(const MeshSurface *m, const PetscReal x[3], Vec *normals)
   const double r = std::sqrt(m->tree.squared_distance(Point(x[0], x[1], x[2]))) * (1 + 1e-9) + 1e-12 * (1 + std::fabs(x[0]) + std::fabs(x[1]) + std::fabs(x[2]));
   std::vector<TriMesh::Face_index> near;
   std::vector<Vec>                 offs;
-  m->tree.all_intersected_primitives(K::Iso_cuboid_3(x[0] - r, x[1] - r, x[2] - r, x[0] + r, x[1] + r, x[2] + r), std::back_inserter(near));
+  m->tree.all_intersected_primitives(CGAL::Bbox_3(x[0] - r, x[1] - r, x[2] - r, x[0] + r, x[1] + r, x[2] + r), std::back_inserter(near));
   Vec    best{};
   double best2 = -1;
   for (TriMesh::Face_index f : near) {
@@ -282,7 +285,7 @@ void MeshGhostOffset(const MeshSurface *m, const PetscReal x[3], PetscReal off[3
 
 bool MeshOnSide(const MeshSurface *m, const PetscReal p[3], PetscInt side, PetscReal t, PetscReal tol)
 {
-  if (!MeshNear(m, p, t + tol)) return false;
+  if (!Within(m, p, t + tol)) return false;
   Vec          n;
   const Vec    o = Nearest(m, p, &n);
   const double s = -Dot(o, n); // (p - q) . n, up to the factor 2

@@ -155,7 +155,7 @@ bool ShapeHolds(const Shape *o, PetscReal dp, const PetscReal p[3])
   if (o->type == SHAPE_MESH) { // a container's wall: within layers dp outside the surface
     if (o->side) return MeshOnSide(o->mesh, p, o->side, t, tol);
     if (!o->hollow) return MeshHolds(o->mesh, p, tol);
-    return MeshNear(o->mesh, p, t + tol) && !MeshHolds(o->mesh, p, tol);
+    return MeshShellHolds(o->mesh, p, t, tol);
   }
   if (!o->hollow) return InSolid(o, p, 0, 0, tol);
   return InSolid(o, p, t, o->lid ? t : 0, tol) && !InSolid(o, p, 0, 0, tol);

@@ -14,7 +14,7 @@
 //           layer's volume with its rounded rim, A t + P pi t^2 / 4 + 2 pi t^3 / 3;
 //   model   a model of Debian's assimp-testmodels (a Blender OBJ) filled with fluid: N dp^3
 //           within A dp of its enclosed volume, the same particles on every rank count;
-//   speed   the set-up time of a fine icosphere filled with fluid (printed, not checked).
+//   speed   the set-up time of a mesh filled with fluid (printed, not checked).
 // -test_mesh_dir: the folder of the STL files (tools/make_stl.py, written by tests/geometry.cmake).
 #include "geometry_cases.h"
 #include <petsctime.h>
@@ -222,22 +222,25 @@ static PetscErrorCode TestModel(MPI_Comm comm)
 }
 
 // Set-up time: geometry (read, tree, count) and particles, for a fluid mesh of -test_file at
-// -sph_dp (see docs/validation.md).
+// -test_dp, with -test_container a hollow wall around it too (see docs/validation.md).
 static PetscErrorCode TestSpeed(MPI_Comm comm)
 {
   char           file[PETSC_MAX_PATH_LEN] = "";
   PetscReal      dp = 0.01;
   PetscLogDouble t0, t1;
+  PetscBool      container = PETSC_FALSE;
   Geometry       geo;
   ParticleMap    all;
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_file", file, sizeof(file), NULL));
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-test_dp", &dp, NULL));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-test_container", &container, NULL));
+  const std::string m = " -m_shape mesh -m_kind fluid -m_file " + std::string(file), c = " -c_shape mesh -c_kind wall -c_hollow true -c_file " + std::string(file);
   PetscCall(PetscTime(&t0));
-  PetscCall(BuildCase(comm, "-sph_dp " + Num(dp) + " -sph_objects m -m_shape mesh -m_kind fluid -m_file " + file, &geo, all));
+  PetscCall(BuildCase(comm, "-sph_dp " + Num(dp) + (container ? " -sph_objects c,m" + c : " -sph_objects m") + m, &geo, all));
   PetscCall(PetscTime(&t1));
-  PetscCall(PetscPrintf(comm, "speed: %" PetscInt64_FMT " triangles, %" PetscInt64_FMT " particles, set-up %.2f s\n", MeshGetInfo(geo.obj[0].sh.mesh)->triangles, geo.count, t1 - t0));
+  PetscCall(PetscPrintf(comm, "speed: %" PetscInt64_FMT " triangles, %" PetscInt64_FMT " particles (%" PetscInt64_FMT " of a container around the fluid), set-up %.2f s\n", MeshGetInfo(geo.obj[0].sh.mesh)->triangles, geo.count, container ? geo.obj[0].count : 0, t1 - t0));
   PetscCall(GeometryDestroy(&geo));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

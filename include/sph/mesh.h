@@ -37,8 +37,9 @@ PetscErrorCode MeshDestroy(MeshSurface **mesh);
 const MeshInfo *MeshGetInfo(const MeshSurface *mesh);
 // Whether p lies inside the closed mesh or within distance tol of its surface.
 bool MeshHolds(const MeshSurface *mesh, const PetscReal p[3], PetscReal tol);
-// Whether some point of the surface lies within distance r of p.
-bool MeshNear(const MeshSurface *mesh, const PetscReal p[3], PetscReal r);
+// Whether p lies outside the closed mesh, farther than tol from it and at most t + tol (a
+// container's wall).
+bool MeshShellHolds(const MeshSurface *mesh, const PetscReal p[3], PetscReal t, PetscReal tol);
 // Whether p lies within distance t of the surface on its front (side = 1: where the normals
 // of the faces nearest to p point, the normals by the right-hand rule of the file's vertex
 // order) or back (side = -1), or within tol of it. Near an open mesh's border a nearest point
