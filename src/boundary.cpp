@@ -153,7 +153,7 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
 void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3])
 {
   for (PetscInt d = 0; d < 3; d++) off[d] = off0[d];
-  if (mo->type != MOTION_ROTATION && mo->type != MOTION_ROTATION_SINE) return; // a translation leaves it
+  if (mo->type != MOTION_ROTATION && mo->type != MOTION_ROTATION_SINE && mo->type != MOTION_FLOATING) return; // a translation leaves it
   // The law is rigid: the ghost node moves as the point it was at t = 0.
   const PetscReal g0[3] = {x0[0] + off0[0], x0[1] + off0[1], x0[2] + off0[2]};
   PetscReal       xb[3], xg[3], v[3], a[3];

@@ -218,7 +218,7 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
 {
   MPI_Comm       comm;
   ParticleFields f;
-  PetscInt       nout = 0, nout_global, shown = 0;
+  PetscInt       nout = 0, nout_global, shown = 0, nbody[2] = {0, 0};
   const PetscInt max_shown = 10;
 
   PetscFunctionBeginUser;
@@ -235,11 +235,15 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
       if (shown++ < max_shown)
         PetscCall(PetscSynchronizedPrintf(comm, "particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") left the domain at step %" PetscInt_FMT ", t = %g s: position (%g, %g, %g), velocity (%g, %g, %g)\n", f.gid[i], f.kind[i], step, (double)time, (double)x[0], (double)x[1], (double)x[2], (double)f.v[3 * i], (double)f.v[3 * i + 1], (double)f.v[3 * i + 2]));
       nout++;
+      nbody[0] += f.kind[i] == KIND_FLOATING;
     }
   }
   if (nout > max_shown) PetscCall(PetscSynchronizedPrintf(comm, "... and %" PetscInt_FMT " more particles on this rank\n", nout - max_shown));
   PetscCall(PetscSynchronizedFlush(comm, PETSC_STDOUT));
   PetscCall(MPIU_Allreduce(&nout, &nout_global, 1, MPIU_INT, MPI_SUM, comm));
+  PetscCall(MPIU_Allreduce(&nbody[0], &nbody[1], 1, MPIU_INT, MPI_SUM, comm));
+  // A body without some of its particles would have another mass and shape.
+  PetscCheck(nbody[1] == 0, comm, SPH_ERR_RUN, "%" PetscInt_FMT " particles of floating bodies left the domain at step %" PetscInt_FMT ", t = %g s (see above): give a -sph_domain that holds the bodies' whole path", nbody[1], step, (double)time);
   PetscCheck(nout_global == 0 || dom->outside != OUTSIDE_ERROR, comm, SPH_ERR_RUN, "%" PetscInt_FMT " particles left the domain at step %" PetscInt_FMT ", t = %g s (see above; -sph_outside remove drops them instead)", nout_global, step, (double)time);
   // Removal moves the last particle into the freed slot: walk backwards.
   PetscInt n = f.n;

@@ -162,11 +162,17 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCheck(o->sh.layers >= 1, comm, SPH_ERR_INPUT, "object %s: -%slayers %" PetscInt_FMT " must be at least 1", o->name, prefix, o->sh.layers);
   }
   PetscCall(ForceOptions(PetscOptionsObject, geo->dim, o));
+  PetscBool motion_given; // read by MotionSetFromOptions, for walls
+  PetscCall(PetscOptionsHasName(NULL, prefix, "-motion", &motion_given));
+  PetscCheck(o->kind == KIND_WALL || !motion_given, comm, SPH_ERR_INPUT, "object %s: -%smotion is for wall objects (a prescribed motion or floating), and %s is fluid", o->name, prefix, o->name);
   PetscOptionsEnd();
 
   if (o->kind == KIND_WALL) {
     PetscCall(MotionSetFromOptions(comm, prefix, geo->dim, &o->motion));
-    if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
+    if (o->motion.type == MOTION_FLOATING) {
+      o->kind = KIND_FLOATING;
+      PetscCall(FloatingSetFromOptions(comm, o->name, geo->dim, &o->body));
+    } else if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
   if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
   ShapeExtent(&o->sh, geo->dp, o->extent);
@@ -284,6 +290,7 @@ PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, PetscInt dim, Geometry *geo
     if (o->kind == KIND_FLUID) geo->Hmax = PetscMax(geo->Hmax, o->extent[5] - o->extent[2]);
     else geo->nwall++;
     if (o->kind == KIND_MOVING) geo->nmoving++;
+    if (o->kind == KIND_FLOATING) geo->nfloating++;
     for (PetscInt d = 0; d < 3; d++) {
       geo->lo[d] = g ? PetscMin(geo->lo[d], o->lo[d]) : o->lo[d];
       geo->hi[d] = g ? PetscMax(geo->hi[d], o->hi[d]) : o->hi[d];
@@ -320,7 +327,7 @@ PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer)
     const GeometryObject *o = &geo->obj[g];
     PetscCall(ShapeDescribe(&o->sh, desc, sizeof(desc)));
     if (o->kind == KIND_FLUID) PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): fluid %s: %" PetscInt64_FMT " particles, %" PetscInt64_FMT " sites carved out by walls\n", o->name, g, desc, o->count, o->carved));
-    else PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): %s %s: %" PetscInt64_FMT " particles\n", o->name, g, o->kind == KIND_WALL ? "wall" : "moving wall", desc, o->count));
+    else PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): %s %s: %" PetscInt64_FMT " particles\n", o->name, g, o->kind == KIND_WALL ? "wall" : (o->kind == KIND_MOVING ? "moving wall" : "floating body"), desc, o->count));
     if (o->kind == KIND_MOVING) {
       PetscCall(PetscViewerASCIIPushTab(viewer));
       PetscCall(MotionView(&o->motion, viewer));

@@ -10,6 +10,7 @@ PetscErrorCode LoadsSetUp(MPI_Comm comm, const Geometry *geo, const Boundary *bn
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(ld, sizeof(*ld)));
+  ld->gather = new OrderedGather();
   for (PetscInt g = 0; g < geo->nobj; g++) {
     const GeometryObject *o = &geo->obj[g];
     ld->of_group[g]         = -1;
@@ -40,62 +41,16 @@ PetscErrorCode LoadsOpen(Loads *ld, MPI_Comm comm, const char dir[], PetscInt re
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Rank 0: the records of every rank (nr reals each), ordered by their first two entries (the
-// index of what they sum into, then the global id), so that sums over them do not depend on the
-// ranks. Elsewhere: empty.
-static PetscErrorCode GatherSorted(MPI_Comm comm, const std::vector<PetscReal> &mine, PetscInt nr, std::vector<PetscReal> &all)
-{
-  PetscMPIInt size, rank, n = (PetscMPIInt)mine.size();
-
-  PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  std::vector<PetscMPIInt> counts(size), displs(size + 1, 0);
-  PetscCallMPI(MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
-  for (PetscMPIInt r = 0; r < size; r++) displs[r + 1] = displs[r] + (rank ? 0 : counts[r]);
-  std::vector<PetscReal> raw(displs[size]);
-  PetscCallMPI(MPI_Gatherv(mine.data(), n, MPIU_REAL, raw.data(), counts.data(), displs.data(), MPIU_REAL, 0, comm));
-  const size_t           nrec = raw.size() / nr;
-  std::vector<size_t>    idx(nrec);
-  for (size_t q = 0; q < nrec; q++) idx[q] = q;
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return raw[a * nr] != raw[b * nr] ? raw[a * nr] < raw[b * nr] : raw[a * nr + 1] < raw[b * nr + 1]; });
-  all.resize(raw.size());
-  for (size_t q = 0; q < nrec; q++)
-    for (PetscInt c = 0; c < nr; c++) all[q * nr + c] = raw[idx[q] * nr + c];
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// The pair arrays of the RHS at sorted position s.
-static inline PairParticle PairParticleAt(const RhsWork *w, PetscInt s)
-{
-  return PairParticle{w->rho[s], w->p[s], w->c[s], w->m[s], w->P[s], w->V[s]};
-}
-
 // Per owned particle of a force object with fluid in reach: (object, id, m_b fp, m_b fv, x_b).
 static void ForceRecords(const Loads *ld, Rhs *rhs, const State *st, const CellList *cl, std::vector<PetscReal> &rec)
 {
-  const RhsWork  *w  = &rhs->work;
-  const Physics  *ph = rhs->ph;
-  NeighbourIndex *nb;
-  PetscReal      *bx, *by, *bz, *br2;
-  NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
+  const RhsWork *w = &rhs->work;
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= st->n || ld->of_group[st->group[i]] < 0) continue;
-    const PetscInt     n  = CellListNeighbours(cl, s, cl->cellof[i], ph->kernel.support2, nb, bx, by, bz, br2);
-    const PairParticle a  = PairParticleAt(w, s);
-    PetscReal          fp[3] = {0, 0, 0}, fv[3] = {0, 0, 0};
-    PetscInt           nfluid = 0;
-    for (PetscInt q = 0; q < n; q++) {
-      const NeighbourIndex t = nb[q];
-      if (!KindFluidSide(w->kind[t])) continue;
-      const PetscReal dx[3] = {bx[q], by[q], bz[q]};
-      const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-      PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, PairParticleAt(w, t), fp, fv);
-      nfluid++;
-    }
-    if (!nfluid) continue;
-    const PetscReal r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], a.m * fp[0], a.m * fp[1], a.m * fp[2], a.m * fv[0], a.m * fv[1], a.m * fv[2], cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
+    PetscReal fp[3], fv[3];
+    if (!RhsWallForce(rhs->ph, w, cl, s, KindFluidSide, fp, fv)) continue;
+    const PetscReal m = w->m[s], r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], m * fp[0], m * fp[1], m * fp[2], m * fv[0], m * fv[1], m * fv[2], cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
     rec.insert(rec.end(), r, r + 11);
   }
 }
@@ -168,7 +123,7 @@ static PetscErrorCode WriteGauges(Loads *ld, const std::vector<PetscReal> &all)
 
 PetscErrorCode LoadsSample(Loads *ld, Rhs *rhs, const State *st, const CellList *cl, PetscReal t)
 {
-  std::vector<PetscReal> mine, all;
+  std::vector<PetscReal> mine;
 
   PetscFunctionBeginUser;
   if (!ld->pending) PetscFunctionReturn(PETSC_SUCCESS);
@@ -176,14 +131,14 @@ PetscErrorCode LoadsSample(Loads *ld, Rhs *rhs, const State *st, const CellList 
   PetscCall(PetscLogEventBegin(SPH_Probes, 0, 0, 0, 0));
   if (ld->nforce) {
     ForceRecords(ld, rhs, st, cl, mine);
-    PetscCall(GatherSorted(st->comm, mine, 11, all));
-    PetscCall(WriteForces(ld, all));
+    PetscCall(OrderedGatherRun(st->comm, mine, 11, ld->gather));
+    PetscCall(WriteForces(ld, ld->gather->all));
   }
   if (ld->gauges) {
     mine.clear();
     GaugeRecords(ld, rhs, st, cl, mine);
-    PetscCall(GatherSorted(st->comm, mine, 4, all));
-    PetscCall(WriteGauges(ld, all));
+    PetscCall(OrderedGatherRun(st->comm, mine, 4, ld->gather));
+    PetscCall(WriteGauges(ld, ld->gather->all));
   }
   ld->pending = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(SPH_Probes, 0, 0, 0, 0));
@@ -194,5 +149,7 @@ PetscErrorCode LoadsDestroy(Loads *ld)
 {
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < ld->nforce; k++) PetscCall(CsvClose(&ld->csv[k]));
+  delete ld->gather;
+  ld->gather = NULL;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -17,7 +17,7 @@
 #include <petscviewer.h>
 #include <cmath>
 
-const char *const MotionTypes[] = {"none", "velocity", "sine", "rotation", "rotation_sine", "MotionType", "MOTION_", NULL};
+const char *const MotionTypes[] = {"none", "velocity", "sine", "rotation", "rotation_sine", "floating", "MotionType", "MOTION_", NULL};
 
 PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt dim, Motion *mo)
 {
@@ -27,11 +27,12 @@ PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt
   PetscCall(PetscMemzero(mo, sizeof(*mo)));
   mo->axis[2] = 1;
   PetscOptionsBegin(comm, prefix, "Prescribed motion of a wall object", NULL);
-  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-motion", "Prescribed motion: none, velocity, sine, rotation or rotation_sine (default none: fixed)", MotionTypes, MOTION_ROTATION_SINE + 1, &type, PETSC_FALSE));
+  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-motion", "Motion: none, velocity, sine, rotation, rotation_sine, or floating (a rigid body that the fluid moves: -NAME_density ...) (default none: fixed)", MotionTypes, MOTION_FLOATING + 1, &type, PETSC_FALSE));
   mo->type = (MotionType)type;
   // Each law reads only its own parameters, so a parameter of another law is an unknown option.
   switch (mo->type) {
   case MOTION_NONE:
+  case MOTION_FLOATING: // the body's options: floating.h
     break;
   case MOTION_VELOCITY:
     PetscCall(ObjectOptionsVector(PetscOptionsObject, "-velocity", "Velocity vx,vy,vz [m/s] (required)", dim, SPACE_POINTS, mo->velocity, PETSC_TRUE, PETSC_FALSE, NULL));
@@ -55,7 +56,7 @@ PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-period", "Period of the oscillation [s] (required)", &mo->period, PETSC_TRUE, OBJECT_REAL_POSITIVE));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-phase", "Phase of the oscillation [rad] (default 0)", &mo->phase, PETSC_FALSE, OBJECT_REAL_ANY));
   }
-  if (mo->type != MOTION_NONE) {
+  if (mo->type != MOTION_NONE && mo->type != MOTION_FLOATING) {
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-ramp", "Smooth start: the motion grows as (1 - cos(pi s/ramp))/2 over this time [s] (default 0: none)", &mo->ramp, PETSC_FALSE, OBJECT_REAL_NONNEGATIVE));
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-start", "Time the motion begins [s], not negative: the particles are made at x0; at rest before (default 0)", &mo->start, PETSC_FALSE, OBJECT_REAL_NONNEGATIVE));
   }
@@ -71,6 +72,9 @@ PetscErrorCode MotionView(const Motion *mo, PetscViewer viewer)
   switch (mo->type) {
   case MOTION_NONE:
     PetscCall(PetscViewerASCIIPrintf(viewer, "motion: none (fixed)\n"));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  case MOTION_FLOATING:
+    PetscCall(PetscViewerASCIIPrintf(viewer, "motion: floating\n"));
     PetscFunctionReturn(PETSC_SUCCESS);
   case MOTION_VELOCITY:
     PetscCall(PetscViewerASCIIPrintf(viewer, "motion: velocity (%g, %g, %g) m/s\n", (double)mo->velocity[0], (double)mo->velocity[1], (double)mo->velocity[2]));
@@ -123,6 +127,10 @@ void MotionEvaluate(const Motion *mo, const PetscReal x0[3], PetscReal t, PetscR
   for (PetscInt d = 0; d < 3; d++) {
     x[d] = x0[d];
     v[d] = a[d] = 0;
+  }
+  if (mo->type == MOTION_FLOATING) {
+    if (mo->rigid) RigidEvaluate(mo->rigid, x0, x, v, a);
+    return;
   }
   if (mo->type == MOTION_NONE || s < 0) return;
   Progress(mo, s, q);

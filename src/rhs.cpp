@@ -19,7 +19,7 @@ PetscErrorCode RhsSetFromOptions(MPI_Comm comm, Rhs *rhs)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode RhsSetUp(Rhs *rhs, const Physics *ph, const BodyForceParams *bf, const InOut *io, const Domain *dom, const MotionTable *laws, Boundary *bnd)
+PetscErrorCode RhsSetUp(Rhs *rhs, const Physics *ph, const BodyForceParams *bf, const InOut *io, const Domain *dom, const MotionTable *laws, Boundary *bnd, Bodies *bodies)
 {
   PetscFunctionBeginUser;
   rhs->ph   = ph;
@@ -28,6 +28,7 @@ PetscErrorCode RhsSetUp(Rhs *rhs, const Physics *ph, const BodyForceParams *bf, 
   rhs->dom  = dom;
   rhs->laws = laws;
   rhs->bnd  = bnd;
+  rhs->bodies = bodies;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -275,8 +276,11 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   // A fixed wall particle with no moving particle in reach has nothing to compute.
   CellListFlagCells(cl, w->active, [&](PetscInt s) { return !KindIsFixedWall(w->kind[s]); });
   PetscCall(NeighbourListsReserve(&w->lists, CellListMaxCandidates(cl)));
+  PetscCall(BodiesKinematics(rhs->bodies, st, u)); // before the walls' densities: mdbc turns the bodies' ghost nodes
   PetscCall(BoundaryApply(rhs->bnd, rhs->ph, rhs->laws, rhs->dom, cl, halo, st->n, st->group, st->x0, t, w->rho, w->p, w->c, w->P, w->V, w->m, w->kind, &w->lists));
   PairLoop(rhs, st, cl, t, f, &mx, &npairs);
+  PetscCall(BodiesDynamics(rhs->bodies, st, w, cl, t));
+  BodiesRates(rhs->bodies, st, f);
   rhs->max.amax  = PetscMax(rhs->max.amax, mx.amax);
   rhs->max.cmax  = PetscMax(rhs->max.cmax, mx.cmax);
   rhs->max.mumax = PetscMax(rhs->max.mumax, mx.mumax);

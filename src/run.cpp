@@ -11,9 +11,10 @@
 static PetscErrorCode SimObserve(Sim *sim, PetscInt step, PetscReal t, PetscBool last)
 {
   PetscFunctionBeginUser;
-  const PetscBool due = ProbesDue(&sim->probes, t, last, LoadsAny(&sim->loads));
+  const PetscBool due = ProbesDue(&sim->probes, t, last, (PetscBool)(LoadsAny(&sim->loads) || sim->bodies.n));
   PetscCall(ProbesSample(&sim->probes, &sim->ph, &sim->bf, &sim->st, step, t, due));
   if (due && LoadsAny(&sim->loads)) LoadsRequest(&sim->loads, step, t); // from the next RHS evaluation, at this state
+  if (due && sim->bodies.n) BodiesRequest(&sim->bodies, step, t);
   if (sim->out.interval >= 0 && (last || t >= sim->out.next - 1e-12)) {
     PetscCall(SimSyncSwarm(sim));
     PetscCall(OutputWrite(&sim->out, sim->st.sw, t, step));
@@ -48,6 +49,7 @@ static PetscErrorCode SimStart(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(ProbesOpen(&sim->probes, sim->comm, sim->restarted ? step : -1));
   PetscCall(InOutOpen(&sim->io, sim->out.dir, sim->restarted ? step : -1, &sim->st));
   PetscCall(LoadsOpen(&sim->loads, sim->comm, sim->out.dir, sim->restarted ? step : -1));
+  PetscCall(BodiesOpen(&sim->bodies, sim->comm, sim->out.dir, sim->restarted ? step : -1));
   PetscCall(SimObserve(sim, step, t, PETSC_FALSE));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -138,6 +140,7 @@ static PetscErrorCode SimSummary(Sim *sim, PetscInt steps, PetscReal t, PetscLog
   PetscCall(InOutSummary(&sim->io, &sim->st));
   PetscCall(SimHaloSummary(sim));
   PetscCall(BoundarySummary(sim->comm, &sim->bnd));
+  PetscCall(BodiesSummary(&sim->bodies, sim->comm));
   // CPU time next to wall time: on a shared machine it still measures the cost per core.
   PetscCall(MPIU_Allreduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
   PetscCallMPI(MPI_Allreduce(&pairs, &pairs_sum, 1, MPIU_INT64, MPI_SUM, sim->comm));
@@ -175,7 +178,7 @@ PetscErrorCode SimRun(Sim *sim)
   while (!done && t < t_end * (1 - 1e-12) && step < max_steps) PetscCall(SimStep(sim, t_end, max_steps, &t, &step, &done));
   PetscCall(PetscLogStagePop());
   PetscCall(PetscTime(&w1));
-  if (sim->loads.pending) { // the loads of the last state: no step follows to evaluate it
+  if (sim->loads.pending || sim->bodies.pending) { // the loads and bodies of the last state: no step follows to evaluate it
     Vec F;
     PetscCall(VecDuplicate(sim->st.U, &F));
     PetscCall(SimComputeRHS(sim, t, sim->st.U, F));

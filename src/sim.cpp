@@ -226,13 +226,14 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
     PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->st.sw));
     PetscCall(InOutCreateParticles(&sim->io, &sim->geo, &sim->ph, &sim->dom, sim->st.sw));
   }
+  PetscCall(BodiesSetUp(comm, &sim->geo, &sim->ph, &sim->bf, &sim->dom, sim->st.sw, sim->restarted, &sim->bodies));
   PetscCall(BoundaryCheck(comm, &sim->bnd, sim->st.sw, &sim->dom, sim->ph.kernel.support, sim->skin));
   PetscCall(HaloCreate(&sim->halo, BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin)));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   sim->cl_layers       = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
   PetscCall(CellListCreate(&sim->dom, sim->cl_layers, sim->cell_split, &sim->cl));
-  PetscCall(RhsSetUp(&sim->rhs, &sim->ph, &sim->bf, &sim->io, &sim->dom, &sim->laws, &sim->bnd));
+  PetscCall(RhsSetUp(&sim->rhs, &sim->ph, &sim->bf, &sim->io, &sim->dom, &sim->laws, &sim->bnd, &sim->bodies));
   PetscCall(SimRebuild(sim, sim->restart.step, sim->restart.time));
   PetscCall(SimSetUpTS(sim));
   if (sim->restarted) { // the TS takes up the run where the checkpoint left it
@@ -248,6 +249,7 @@ PetscErrorCode SimView(const Sim *sim)
 {
   PetscFunctionBeginUser;
   PetscCall(GeometryView(&sim->geo, PETSC_VIEWER_STDOUT_WORLD));
+  PetscCall(BodiesView(&sim->bodies, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(PhysicsView(&sim->ph, sim->geo.dp, sim->geo.Hmax, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(BodyForceView(&sim->bf, PETSC_VIEWER_STDOUT_WORLD));
   PetscCall(InOutView(&sim->io, PETSC_VIEWER_STDOUT_WORLD));
@@ -353,6 +355,7 @@ PetscErrorCode SimDestroy(Sim *sim)
 {
   PetscFunctionBeginUser;
   PetscCall(LoadsDestroy(&sim->loads));
+  PetscCall(BodiesDestroy(&sim->bodies));
   PetscCall(ProbesDestroy(&sim->probes));
   PetscCall(InOutDestroy(&sim->io));
   PetscCall(OutputDestroy(&sim->out));

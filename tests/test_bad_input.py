@@ -19,8 +19,20 @@ import sys
 D2 = ["-sph_dim", "2", "-column_box", "0,0,0.2,0.06"]
 D2OBJ = D2 + ["-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0.3429,0.142875", "-column_shape", "box", "-column_kind", "fluid"]
 
+# The small case with a floating box joining its objects.
+FLOAT = ["-sph_objects", "tank,column,box", "-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0,0.3429,0.02286,0.142875",
+         "-column_shape", "box", "-column_kind", "fluid", "-box_shape", "box", "-box_kind", "wall", "-box_box", "0.25,0,0.08,0.29,0.02,0.12"]
+
 # (what, extra options, regular expression the message must match)
 TABLE = [
+    ("floating fluid", ["-column_motion", "floating"], r"object column: -column_motion is for wall objects .* column is fluid"),
+    ("floating body without mass", FLOAT + ["-box_motion", "floating"], r"object box: a floating body needs -box_density or -box_mass"),
+    ("floating body of negative density", FLOAT + ["-box_motion", "floating", "-box_density", "-500"], r"object box: -box_density -500\.? must be positive"),
+    ("floating body with density and mass", FLOAT + ["-box_motion", "floating", "-box_density", "500", "-box_mass", "1"], r"object box: give -box_density or -box_mass, not both"),
+    ("floating body: singular inertia", FLOAT + ["-box_motion", "floating", "-box_mass", "1", "-box_inertia", "1,1,1,1,1,1"], r"object box: -box_inertia is not positive definite"),
+    ("floating body: inertia of 2 values", FLOAT + ["-box_motion", "floating", "-box_mass", "1", "-box_inertia", "1,2"], r"object box: -box_inertia takes 6 values \(ixx,iyy,izz,ixy,ixz,iyz\), not 2"),
+    ("floating body: unknown degree of freedom", FLOAT + ["-box_motion", "floating", "-box_mass", "1", "-box_fix", "x,q"], r"object box: -box_fix: unknown degree of freedom 'q'"),
+    ("floating body outside the domain", FLOAT + ["-box_motion", "floating", "-box_mass", "1", "-box_box", "0.25,0,0.5,0.29,0.02,0.54", "-sph_domain", "-0.03,-0.03,-0.03,0.38,0.05,0.3"], r"object box lies entirely outside -sph_domain"),
     ("misspelt option", ["-sph_dpp", "0.01"], r"unknown option -sph_dpp 0.01"),
     ("unknown option", ["-sph_viscosity", "1"], r"unknown option -sph_viscosity"),
     ("negative dp", ["-sph_dp", "-0.01"], r"-sph_dp -0.01 must be positive"),

@@ -2,7 +2,7 @@
 """Checkpoint/restart tests: a run split by a restart (or killed, or stopped by SIGTERM) must
 end in exactly the state of the same run done in one go.
 
-  test_restart.py equal   --np 2 --np-restart 3 -- <mpiexec> <sph> <case options...>
+  test_restart.py equal   --np 2 --np-restart 3 [--np-straight 1] -- <mpiexec> <sph> <case options...>
   test_restart.py kill    --np 2 -- ...   (SIGKILL while writing a checkpoint, restart from latest)
   test_restart.py sigterm --np 2 -- ...   (SIGTERM: checkpoint and exit 0 within seconds)
 
@@ -26,6 +26,7 @@ ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDe
 ap.add_argument("mode", choices=["equal", "kill", "sigterm"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=None)
+ap.add_argument("--np-straight", type=int, default=None, help="ranks of the straight run (default --np)")
 ap.add_argument("--steps", type=int, default=200)
 ap.add_argument("--dir", default="restart_test")
 argv = sys.argv[1:]
@@ -89,13 +90,13 @@ base = os.path.abspath(a.dir)
 shutil.rmtree(base, ignore_errors=True)
 straight, split = os.path.join(base, "straight"), os.path.join(base, "split")
 n, half = a.steps, a.steps // 2
-run(a.np, straight, "-ts_max_steps", str(n))
+run(a.np_straight or a.np, straight, "-ts_max_steps", str(n))
 
 if a.mode == "equal":
     run(a.np, split, "-ts_max_steps", str(half))
     check(os.path.exists(os.path.join(split, "checkpoint_000000.h5")), "a checkpoint at the end of the first half")
     run(a.np_restart or a.np, split, "-ts_max_steps", str(n), "-sph_restart", "latest")
-    compare(straight, split, f"restart {a.np} -> {a.np_restart or a.np} ranks")
+    compare(straight, split, f"{a.np} ranks, restart on {a.np_restart or a.np}, against {a.np_straight or a.np} straight")
 elif a.mode == "kill":
     # Checkpoints every few steps; the run dies (SIGKILL) in the middle of writing number 3.
     every = ["-sph_checkpoint_interval", "0.002", "-sph_checkpoint_keep", "2"]

@@ -66,6 +66,9 @@ SHOWCASE = [
     ("bedslope", "bathymetry", "wall", False, "slope", "none", ["shape bathymetry", "profile slope", "region 0.2,0.2,0.3,0.3", "slope_start 0.25", "slope_angle 10"]),
     ("bedstep", "bathymetry", "wall", False, "step", "none", ["shape bathymetry", "profile step", "region 0.4,0.2,0.5,0.3", "step_x 0.45", "step_height 0.02"]),
     ("bedfile", "bathymetry", "wall", False, "file", "none", ["shape bathymetry", "profile file", "file " + BED_FILE]),
+    ("buoy", "box", "wall", False, None, "floating", ["shape box", "kind wall", "box 0.9,0.4,0,0.95,0.45,0.05", "motion floating", "mass 0.1",
+                                                     "center_of_mass 0.925,0.425,0.02", "inertia 1e-4,1e-4,1e-4,0,0,0", "fix x,y",
+                                                     "initial_velocity 0,0,0.1", "initial_omega 0,0,1"]),
 ]
 # One inlet and one outlet, clear of the objects: they read their options with their own name
 # as prefix. (name, list option, section title, options without the -NAME_ prefix)
@@ -75,7 +78,7 @@ INOUT = [
 ]
 SHAPES = ["box", "cylinder", "sphere", "bathymetry"]
 PROFILES = ["flat", "slope", "step", "file"]
-MOTIONS = ["none", "velocity", "sine", "rotation", "rotation_sine"]
+MOTIONS = ["none", "velocity", "sine", "rotation", "rotation_sine", "floating"]
 
 
 def showcase_args():
@@ -205,6 +208,8 @@ def object_rows(sections):
 def read_for(objs, motion_section):
     """Which objects read an option, from the showcase objects that printed it."""
     info = {o[0]: o for o in SHOWCASE}
+    if all(info[o][5] == "floating" for o in objs):
+        return "floating walls"
     if motion_section:
         walls = [o for o in SHOWCASE if o[2] == "wall"]
         if len(objs) == len(walls):

@@ -18,7 +18,7 @@
 //              x0 + i dx, interpolated bilinearly; '#' starts a comment; the region defaults to
 //              the grid).
 // -NAME_kind fluid|wall (a bathymetry is a wall); a wall with -NAME_motion (motion.h) is a
-// moving wall, KIND_MOVING. Solid shapes are filled. A wall with -NAME_hollow true is a
+// moving wall, KIND_MOVING, and with -NAME_motion floating a floating body (floating.h). Solid shapes are filled. A wall with -NAME_hollow true is a
 // container: its wall is -NAME_layers (default 3) lattice layers outside the given surface
 // (which is the inside). Its top is open unless -NAME_lid true: a box's top is its +z face, a
 // cylinder's its far end (center + length axis), so a hollow cylinder with -NAME_lid true is
@@ -29,6 +29,7 @@
 // faces [0,6a] x [0,0.4a] x [0,2.5a], open top) and column (fluid [0,a] x [0,0.4a] x [0,2a]),
 // a = 0.05715 m, dp = a/10; -tank_* and -column_* options still change them.
 #include "sph/domain.h"
+#include "sph/floating.h"
 #include "sph/motion.h"
 #include "sph/object_options.h"
 #include "sph/physics.h"
@@ -39,8 +40,9 @@
 typedef struct {
   char          name[OBJECT_NAME_LEN];
   Shape         sh;
-  ParticleKind  kind;      // KIND_FLUID, KIND_WALL, or KIND_MOVING (a wall with a motion)
-  Motion        motion;    // walls: prescribed motion (MOTION_NONE: fixed)
+  ParticleKind  kind;      // KIND_FLUID, KIND_WALL, KIND_MOVING (a wall with a motion) or KIND_FLOATING
+  Motion        motion;    // walls: prescribed motion (MOTION_NONE: fixed; MOTION_FLOATING: a floating body)
+  FloatingParams body;     // KIND_FLOATING: mass, inertia, held degrees of freedom (floating.h)
   PetscBool     force;     // walls: -NAME_force, the fluid's force and moment on it -> force_NAME.csv (loads.h)
   PetscReal     force_point[3]; // -NAME_force_point: the moment's point [m] (default: the centre of pbox)
   PetscBool     force_point_set;
@@ -59,6 +61,7 @@ typedef struct {
   GeometryObject obj[GEOMETRY_MAX_OBJECTS]; // in -sph_objects order; index = particles' group
   PetscInt       nwall;             // wall objects (fixed or moving)
   PetscInt       nmoving;           // moving wall objects
+  PetscInt       nfloating;         // floating bodies
   PetscInt64     count;             // particles of every object
   PetscInt       lo[3], hi[3];      // lattice sites that any object can claim
   PetscReal      bbox[6];           // box holding every particle (centres +- dp/2)

@@ -14,6 +14,7 @@
 //                       Shepard average of the wall particles' pressure within a kernel support,
 //                       sum_b V_b p_b W(y - x_b) / sum_b V_b W(y - x_b), V_b = m_b/rho_b.
 // Both are summed on rank 0 in global-id order, so the record is the same on any rank count.
+#include "sph/gather.h"
 #include "sph/geometry.h"
 #include "sph/probes.h"
 #include "sph/rhs.h"
@@ -29,6 +30,7 @@ typedef struct {
   PetscBool pending;                           // a sample is due at the next RHS evaluation
   PetscInt  step;                              // of the sample
   PetscReal t;
+  OrderedGather *gather; // buffers of the sums (new in LoadsSetUp)
 } Loads;
 
 // The force objects of geo and, with -sph_gauge_pressure_method wall, the gauges of pr (which

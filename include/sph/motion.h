@@ -3,8 +3,9 @@
 // (x = X(x0, t), not integrated), velocities are the law's, so the fluid sees the wall move.
 #include <petscsys.h>
 #include "sph/compat.h"
+#include "sph/rigid.h"
 
-typedef enum { MOTION_NONE = 0, MOTION_VELOCITY, MOTION_SINE, MOTION_ROTATION, MOTION_ROTATION_SINE } MotionType;
+typedef enum { MOTION_NONE = 0, MOTION_VELOCITY, MOTION_SINE, MOTION_ROTATION, MOTION_ROTATION_SINE, MOTION_FLOATING } MotionType;
 extern const char *const MotionTypes[];
 
 typedef struct {
@@ -19,13 +20,15 @@ typedef struct {
   PetscReal  omega;        // MOTION_ROTATION: angular velocity [rad/s]; MOTION_ROTATION_SINE: its amplitude
   PetscReal  ramp;         // smooth start over this time [s] (0: none)
   PetscReal  start;        // the motion begins at this time [s]; before it the wall is at rest
+  const RigidMotion *rigid; // MOTION_FLOATING: the body's motion at the last RHS evaluation (bodies.h), NULL before
 } Motion;
 
 // Reads the motion of one object from options with the given prefix, e.g. prefix "paddle_"
 // reads -paddle_motion sine -paddle_amplitude 0.05 ... (see MotionSetFromOptions in motion.cpp).
 PetscErrorCode MotionSetFromOptions(MPI_Comm comm, const char prefix[], PetscInt dim, Motion *mo);
 PetscErrorCode MotionView(const Motion *mo, PetscViewer viewer);
-// Position, velocity and acceleration at time t of the particle that was at x0 at t = 0.
+// Position, velocity and acceleration at time t of the particle that was at x0 at t = 0 (a
+// floating body: by its rigid motion of the last RHS evaluation, whatever t).
 void MotionEvaluate(const Motion *mo, const PetscReal x0[3], PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3]);
 
 // The laws of the particle groups, by group: the geometry objects', then the inlets' (their

@@ -1,26 +1,15 @@
 #pragma once
 // The SPH right-hand side F(t, U) of the TS state (docs/model.md): the gather of the owned and
 // ghost particles into cell order, the walls' densities (boundary.h), one pass over each owned
-// particle's neighbours summing PairInteractionOf (physics.h), the body forces, and the rates of
-// the particles that follow a law. Then the time step its maxima allow.
+// particle's neighbours summing PairInteractionOf (physics.h), the body forces, the rates of
+// the particles that follow a law, and those of the floating bodies (bodies.h). Then the time
+// step its maxima allow.
+#include "sph/bodies.h"
 #include "sph/bodyforce.h"
 #include "sph/boundary.h"
 #include "sph/halo.h"
 #include "sph/inout.h"
-#include "sph/neighbours.h"
 
-// Per-particle arrays in cell-sorted order (owned + ghosts), refilled in each evaluation.
-typedef struct {
-  PetscInt   cap;
-  PetscReal *v, *rho, *p, *c, *m;
-  PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle)
-  PetscReal *flows;     // 1 where KindFlows, else 0: a double, so that the pair loop gathers it
-                        // as it gathers the rest (AVX2 emulated gathers take one width)
-  PetscInt  *kind;
-  PetscBool *active;    // per local cell: holds a particle that is not a fixed wall
-  PetscInt   ncell_cap; // cells active has room for
-  NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
-} RhsWork;
 
 // The maxima over the evaluations since RhsStepStart, for the next CFL step.
 typedef struct {
@@ -37,7 +26,8 @@ typedef struct {
   const InOut           *io;
   const Domain          *dom;
   const MotionTable     *laws;
-  Boundary              *bnd; // the walls' densities are set in each evaluation
+  Boundary              *bnd;    // the walls' densities are set in each evaluation
+  Bodies                *bodies; // and the floating bodies' motions
   // -sph_cfl, -sph_dt
   PetscReal cfl, dt_fixed;
   RhsWork   work;
@@ -49,7 +39,7 @@ typedef struct {
 
 // Reads -sph_cfl and -sph_dt.
 PetscErrorCode RhsSetFromOptions(MPI_Comm comm, Rhs *rhs);
-PetscErrorCode RhsSetUp(Rhs *rhs, const Physics *ph, const BodyForceParams *bf, const InOut *io, const Domain *dom, const MotionTable *laws, Boundary *bnd);
+PetscErrorCode RhsSetUp(Rhs *rhs, const Physics *ph, const BodyForceParams *bf, const InOut *io, const Domain *dom, const MotionTable *laws, Boundary *bnd, Bodies *bodies);
 PetscErrorCode RhsDestroy(Rhs *rhs);
 // F = F(t, U) for the owned particles of st (U: st->U or a TS stage of its layout), with the
 // halo's ghosts and the cell list cl over both.

@@ -32,6 +32,7 @@ typedef struct {
   Output          out;
   Probes          probes;
   Loads           loads;         // forces on walls, the wall method's pressure gauges
+  Bodies          bodies;        // floating bodies
   Monitor         mon;
   Checkpoint      ck;
   PetscBool       restarted;     // from a checkpoint (-sph_restart)

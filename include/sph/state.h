@@ -6,13 +6,14 @@
 #include "sph/physics.h"
 
 // KIND_INLET: an inlet's buffer particle, moved by the inlet's velocity law; KIND_OUTLET: an
-// outlet's buffer particle, at the constant velocity it had when it entered (inout.h).
-enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3, KIND_OUTLET = 4 };
+// outlet's buffer particle, at the constant velocity it had when it entered (inout.h);
+// KIND_FLOATING: a particle of a floating body, moved by the body's rigid motion (bodies.h).
+enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3, KIND_OUTLET = 4, KIND_FLOATING = 5 };
 
 // The kind rules, in one place.
 static inline bool KindIsFluid(PetscInt k) { return k == KIND_FLUID; }
-// A wall, fixed or moving: its density holds the fluid back (boundary.h).
-static inline bool KindIsWall(PetscInt k) { return k == KIND_WALL || k == KIND_MOVING; }
+// A wall, fixed, moving or floating: its density holds the fluid back (boundary.h).
+static inline bool KindIsWall(PetscInt k) { return k == KIND_WALL || k == KIND_MOVING || k == KIND_FLOATING; }
 static inline bool KindIsFixedWall(PetscInt k) { return k == KIND_WALL; }
 // Integrated as fluid: the fluid and an outlet's buffer, which flows on as fluid.
 static inline bool KindFlows(PetscInt k) { return k == KIND_FLUID || k == KIND_OUTLET; }

@@ -1,0 +1,49 @@
+#pragma once
+// The RHS's per-particle arrays in cell order, and the force of the fluid on a wall particle
+// from them: shared by the RHS, the loads on walls (loads.h) and floating bodies (bodies.h).
+#include "sph/neighbours.h"
+#include "sph/physics.h"
+#include "sph/state.h"
+
+// Per-particle arrays in cell-sorted order (owned + ghosts), refilled in each evaluation.
+typedef struct {
+  PetscInt   cap;
+  PetscReal *v, *rho, *p, *c, *m;
+  PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle)
+  PetscReal *flows;     // 1 where KindFlows, else 0: a double, so that the pair loop gathers it
+                        // as it gathers the rest (AVX2 emulated gathers take one width)
+  PetscInt  *kind;
+  PetscBool *active;    // per local cell: holds a particle that is not a fixed wall
+  PetscInt   ncell_cap; // cells active has room for
+  NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
+} RhsWork;
+
+// The pair arrays of the RHS at sorted position s.
+static inline PairParticle RhsPairParticle(const RhsWork *w, PetscInt s)
+{
+  return PairParticle{w->rho[s], w->p[s], w->c[s], w->m[s], w->P[s], w->V[s]};
+}
+
+// The force per unit mass [4] (PairLoad) on the particle at sorted position s from its
+// neighbours whose kind pulls(kind) accepts, pressure part into fp and viscous part into fv
+// (zeroed first), with the thread's neighbour lists. Returns how many neighbours acted.
+template <class Pulls>
+static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const CellList *cl, PetscInt s, Pulls pulls, PetscReal fp[3], PetscReal fv[3])
+{
+  NeighbourIndex *nb;
+  PetscReal      *bx, *by, *bz, *br2;
+  NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
+  const PetscInt     n = CellListNeighbours(cl, s, cl->cellof[cl->order[s]], ph->kernel.support2, nb, bx, by, bz, br2);
+  const PairParticle a = RhsPairParticle(w, s);
+  PetscInt           acted = 0;
+  for (PetscInt d = 0; d < 3; d++) fp[d] = fv[d] = 0;
+  for (PetscInt q = 0; q < n; q++) {
+    const NeighbourIndex t = nb[q];
+    if (!pulls(w->kind[t])) continue;
+    const PetscReal dx[3] = {bx[q], by[q], bz[q]};
+    const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
+    PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, RhsPairParticle(w, t), fp, fv);
+    acted++;
+  }
+  return acted;
+}
