@@ -39,7 +39,7 @@ static PetscErrorCode ShareResult(const Bodies *bo, MPI_Comm comm, PetscInt nb)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Rank 0: mass, centroid, centre of mass and inertia of body b from the records (b, id, x0).
+// Rank 0: mass, centroid, centre of mass and inertia [23] of body b from the records (b, id, x0).
 static void BodyMassProperties(Body *b, PetscInt dim, PetscReal dp, const PetscReal *rec, size_t nrec, PetscReal out[17])
 {
   PetscReal c[3] = {0, 0, 0}, I[9] = {0};
@@ -169,7 +169,7 @@ PetscErrorCode BodiesOpen(Bodies *bo, MPI_Comm comm, const char dir[], PetscInt 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Rank 0: the rigid motion of body b fitted to its records (b, id, x, v, x0), 13 values into
+// Rank 0: the rigid motion [22] of body b fitted to its records (b, id, x, v, x0), 13 values into
 // out: X, q, V, w; and the largest distance of a particle from its fitted place into b->deform.
 // Positions are first taken to the periodic images next to the body's first particle.
 static void BodyFit(Body *b, const Domain *dom, PetscInt dim, PetscReal *rec, size_t nrec, PetscReal out[13])
@@ -262,7 +262,7 @@ PetscErrorCode BodiesKinematics(Bodies *bo, const State *st, const PetscReal u[]
 }
 
 // Rank 0: body b's force and moment from its records (b, id, m f, x), then the Newton-Euler
-// accelerations [24, 25] of the held degrees of freedom removed: 12 values into out: A, alpha, F, T.
+// accelerations [24, 25] (docs/model.md), held degrees of freedom removed: 12 values into out: A, alpha, F, T.
 static void BodyAccelerations(const Bodies *bo, const Body *b, const PetscReal *rec, size_t nrec, PetscReal out[12])
 {
   const RigidMotion *rm = &b->rm;

@@ -1,6 +1,8 @@
 # Unit and parallel tests. MPI tests run through mpiexec with --oversubscribe (more ranks than
-# cores) and, as CI runs as root, with Open MPI's permission to do so.
-set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
+# cores) and, as CI runs as root, with Open MPI's permission to do so. One OpenMP thread per
+# process unless a test asks for more (and says so in PROCESSORS), so that ctest -j runs tests
+# side by side without oversubscribing the cores.
+set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMP_NUM_THREADS=1")
 set(SPH_OPTS -skip_petscrc)
 # Debian's python3 has numpy, h5py and matplotlib; a pyenv python3 first in PATH may not.
 find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -50,6 +52,7 @@ sph_mpi_test(parallel_mdbc_yslabs_np3 3 $<TARGET_FILE:test_parallel> -options_fi
   -sph_boundary mdbc ${SPH_STILL_SLAB} -test_dir parallel_mdbc_yslabs_np3 -da_processors_x 1 -da_processors_y 3 -da_processors_z 1)
 # OpenMP: 2 threads on 1 rank equal 1 thread bitwise (each particle sums its own pairs).
 sph_mpi_test(parallel_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -test_threads 2 -test_dir parallel_threads2_np1)
+set_tests_properties(parallel_threads2_np1 PROPERTIES PROCESSORS 2)
 # The default thread count: one per rank on several ranks unless OMP_NUM_THREADS or -sph_threads
 # asks for more (ranks sharing cores would otherwise oversubscribe them).
 # The pair loop is vectorised (packed sqrt and divisions in each kernel's NeighbourSum).
@@ -58,7 +61,7 @@ add_test(NAME threads_default_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_D
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 5 -sph_output_dir threads_default ${SPH_OPTS})
 add_test(NAME threads_option_np2 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/expect.py --regex "time loop on 2 ranks x 2 threads"
   -- ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sph> ${SMALL_DAM} -ts_max_steps 5 -sph_threads 2 -sph_output_dir threads_option ${SPH_OPTS})
-set_tests_properties(threads_default_np2 threads_option_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:")
+set_tests_properties(threads_default_np2 threads_option_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:" PROCESSORS 2)
 # The same under the Verlet scheme, whose history of the previous step moves with the particles.
 foreach(np 2 3)
   sph_mpi_test(parallel_verlet_np${np} ${np} $<TARGET_FILE:test_parallel> ${SMALL_DAM} -ts_type sphverlet -test_dir parallel_verlet_np${np})

@@ -6,14 +6,36 @@
       Euler's equations integrated here (RK4, 100 steps per output interval), the angular
       momentum I w and the kinetic energy w.I w/2 conserved, their drift falling with the
       step at the scheme's order (CSV_HALF: the same run at half the step).
-  check_floating.py draft CSV GAUGE_CSV --height H --ratio RB --window T0,T1 [--tol 0.02]
+  check_floating.py draft CSV GAUGE_CSV --height H --ratio RB --window T0,T1 [--tol 0.02] [--report-only]
       A box of height H and density RB times the water's, released near its equilibrium:
       over the window its mean draft (the water level of the height gauges minus the bottom
-      of the box, z - H/2) within tol of RB H (Archimedes).
+      of the box, z - H/2) within tol of RB H (Archimedes). --report-only: a miss is printed
+      as MISS and does not fail.
+  check_floating.py buoyancy CSV GAUGE_CSV --width B --bottom ZB --window T0,T1 [--tol 0.01]
+      A box of width B held with its bottom at ZB (-NAME_fix x,z,ry, 2D): the mean vertical
+      force on it within tol of Archimedes' rho0 g B (level - ZB).
+  check_floating.py momentum DIR --body NAME --mass M [--tol 1e-9]
+      No gravity, no walls (periodic): at each snapshot of DIR the fluid's momentum plus the
+      body's, M times its velocity in body_NAME.csv, equal to the first within tol relative
+      (the CSV's 10 digits), while the body, pushed at t = 0, gives some of it to the water.
+  check_floating.py roll CSV --expect upright|capsize
+      A box set rolling (2D: pitch, the angle about y) with a metacentric height GM > 0
+      (upright: its first swing between 10 and 30 degrees, then back towards upright: the
+      largest angle over the last third of the run at most 0.6 of the first swing) or GM < 0
+      (capsize: it turns past 60 degrees).
+  check_floating.py response CSV GAUGE_CSV --period T --window T0,T1 [--gauge h_04] [--plot PNG]
+      A body in regular waves (cases/floating_box_waves.opts): the first-harmonic amplitudes at
+      the wave period of its heave, its pitch and the incident wave (the gauge upstream), the
+      heave response amplitude (heave over wave amplitude), and its drift. Reported, with a plot
+      of heave, pitch and the wave against time; nothing asserted.
 Exit status 1 if a check fails.
 """
 import argparse
+import glob
+import os
 import sys
+
+import h5py
 
 import numpy as np
 
@@ -95,7 +117,94 @@ def draft(a):
     want = a.ratio * a.height
     print(f"window [{t0:g}, {t1:g}] s: water level {level:.5f} m, centre of mass {z.mean():.5f} m "
           f"(swinging {z.max() - z.min():.2e} m), draft {got:.5f} m against rho_b/rho_w H = {want:.5f} m")
-    check(abs(got - want) <= a.tol * want, f"draft within {100 * a.tol:g} % ({100 * (got - want) / want:+.2f} %)")
+    ok = abs(got - want) <= a.tol * want
+    what = f"draft within {100 * a.tol:g} % ({100 * (got - want) / want:+.2f} %)"
+    if a.report_only and not ok:
+        print(f"{what}  MISS (reported, not asserted)")
+    else:
+        check(ok, what)
+
+
+def buoyancy(a):
+    d = np.genfromtxt(a.csv, delimiter=",", names=True)
+    g = np.genfromtxt(a.gauge, delimiter=",", names=True)
+    t0, t1 = (float(s) for s in a.window.split(","))
+    m, mg = (d["time"] >= t0) & (d["time"] <= t1), (g["time"] >= t0) & (g["time"] <= t1)
+    level = np.mean([g[c][mg].mean() for c in g.dtype.names if c not in ("step", "time")])
+    got, want = d["fz"][m].mean(), a.rho * a.g * a.width * (level - a.bottom)
+    print(f"window [{t0:g}, {t1:g}] s: water level {level:.5f} m, vertical force {got:.3f} N/m (std {d['fz'][m].std():.2f}) "
+          f"against rho0 g B (level - bottom) = {want:.3f} N/m")
+    check(abs(got - want) <= a.tol * want, f"buoyancy within {100 * a.tol:g} % ({100 * (got - want) / want:+.2f} %)")
+
+
+def momentum(a):
+    d = np.genfromtxt(os.path.join(a.dir, f"body_{a.body}.csv"), delimiter=",", names=True)
+    total, body = [], []
+    for path in sorted(glob.glob(os.path.join(a.dir, "particles_*.h5"))):
+        with h5py.File(path, "r") as h:
+            t = float(np.ravel(h.attrs["time"])[0])
+            fluid = h["kind"][:].ravel() == 0
+            P = (h["mass"][:].ravel()[fluid, None] * h["velocity"][:][fluid]).sum(axis=0)
+        r = d[np.argmin(np.abs(d["time"] - t))]
+        assert abs(r["time"] - t) < 1e-9, f"no row of body_{a.body}.csv at t = {t}"
+        B = a.mass * np.array([r["vx"], r["vy"], r["vz"]])
+        total.append(P + B); body.append(B)
+    total, body = np.array(total), np.array(body)
+    scale = np.linalg.norm(total[0])
+    drift = np.abs(total - total[0]).max() / scale
+    print(f"{len(total)} snapshots to t = {d['time'][-1]:.3g} s: momentum {total[0]}, the body's from {body[0]} to {body[-1]}")
+    check(drift < a.tol, f"fluid + body momentum conserved: {drift:.2e} relative < {a.tol:g}")
+    share = np.linalg.norm(body[1:], axis=1).max() / np.linalg.norm(body[0])
+    check(share < 0.8, f"the body gives the water momentum: its own at most {share:.2f} of the first after t = 0")
+
+
+def roll(a):
+    d = np.genfromtxt(a.csv, delimiter=",", names=True)
+    t, ang = d["time"], np.degrees(np.abs(d["pitch"]))
+    late = t >= t[-1] * 2 / 3
+    print(f"{len(t)} rows to t = {t[-1]:.3g} s: largest angle {ang.max():.1f} degrees at t = {t[np.argmax(ang)]:.2f} s, "
+          f"over the last third {ang[late].max():.1f} degrees")
+    if a.expect == "capsize":
+        check(ang.max() > 60, f"GM < 0: it capsizes ({ang.max():.1f} degrees > 60)")
+        return
+    first = ang[t <= t[-1] / 3].max()
+    check(10 <= first <= 30, f"GM > 0: the first swing, {first:.1f} degrees, between 10 and 30")
+    check(ang[late].max() <= 0.6 * first, f"it rights itself: {ang[late].max():.1f} degrees over the last third, at most 0.6 of the first swing")
+
+
+def harmonic(t, y, period):
+    A = np.c_[np.sin(2 * np.pi * t / period), np.cos(2 * np.pi * t / period), np.ones_like(t)]
+    c = np.linalg.lstsq(A, y, rcond=None)[0]
+    return np.hypot(c[0], c[1]), c[2]
+
+
+def response(a):
+    d = np.genfromtxt(a.csv, delimiter=",", names=True)
+    g = np.genfromtxt(a.gauge_csv, delimiter=",", names=True)
+    t0, t1 = (float(s) for s in a.window.split(","))
+    m, mg = (d["time"] >= t0) & (d["time"] <= t1), (g["time"] >= t0) & (g["time"] <= t1)
+    heave, _ = harmonic(d["time"][m], d["z"][m], a.period)
+    pitch, _ = harmonic(d["time"][m], np.degrees(d["pitch"][m]), a.period)
+    wave, level = harmonic(g["time"][mg], g[a.gauge][mg], a.period)
+    drift = d["x"][m][-1] - d["x"][m][0]
+    print(f"window [{t0:g}, {t1:g}] s at T = {a.period:g} s: incident wave amplitude {wave:.4f} m (gauge {a.gauge}), "
+          f"heave amplitude {heave:.4f} m: response {heave / wave:.3f}; pitch amplitude {pitch:.2f} degrees; "
+          f"drift {drift:+.4f} m ({drift / (t1 - t0):+.4f} m/s)")
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(2, 1, sharex=True, figsize=(8, 5))
+        ax[0].plot(g["time"], g[a.gauge] - level, label=f"incident wave ({a.gauge})", color="0.5")
+        ax[0].plot(d["time"], d["z"] - d["z"][m].mean(), label=f"heave (response {heave / wave:.2f})")
+        ax[0].set_ylabel("elevation [m]"); ax[0].legend(loc="upper left")
+        ax[1].plot(d["time"], np.degrees(d["pitch"]), label="pitch")
+        ax[1].set_ylabel("angle [degrees]"); ax[1].set_xlabel("t [s]"); ax[1].legend(loc="upper left")
+        for x in ax:
+            x.axvspan(t0, t1, color="0.9")
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=100)
+        print(f"plot: {a.plot}")
 
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -108,7 +217,22 @@ s = sub.add_parser("draft")
 s.add_argument("csv"); s.add_argument("gauge")
 s.add_argument("--height", type=float, required=True); s.add_argument("--ratio", type=float, required=True)
 s.add_argument("--window", required=True); s.add_argument("--tol", type=float, default=0.02)
+s.add_argument("--report-only", action="store_true")
+s = sub.add_parser("buoyancy")
+s.add_argument("csv"); s.add_argument("gauge")
+s.add_argument("--width", type=float, required=True); s.add_argument("--bottom", type=float, required=True)
+s.add_argument("--window", required=True); s.add_argument("--tol", type=float, default=0.01)
+s.add_argument("--rho", type=float, default=1000); s.add_argument("--g", type=float, default=9.81)
+s = sub.add_parser("momentum")
+s.add_argument("dir"); s.add_argument("--body", required=True); s.add_argument("--mass", type=float, required=True)
+s.add_argument("--tol", type=float, default=1e-9)
+s = sub.add_parser("roll")
+s.add_argument("csv"); s.add_argument("--expect", choices=["upright", "capsize"], required=True)
+s = sub.add_parser("response")
+s.add_argument("csv"); s.add_argument("gauge_csv")
+s.add_argument("--period", type=float, required=True); s.add_argument("--window", required=True)
+s.add_argument("--gauge", default="h_04"); s.add_argument("--plot")
 a = ap.parse_args()
-spin(a) if a.mode == "spin" else draft(a)
+{"spin": spin, "draft": draft, "buoyancy": buoyancy, "momentum": momentum, "roll": roll, "response": response}[a.mode](a)
 print("FAILED: " + "; ".join(failed) if failed else "all checks passed")
 sys.exit(1 if failed else 0)

@@ -11,6 +11,7 @@ endforeach()
 sph_mpi_test(parallel_2d_zslabs_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_dir parallel_2d_zslabs_np3 -da_processors_x 1 -da_processors_y 3)
 sph_mpi_test(parallel_2d_boxes_np4 4 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_dir parallel_2d_boxes_np4 -da_processors_x 2 -da_processors_y 2)
 sph_mpi_test(parallel_2d_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -test_threads 2 -test_dir parallel_2d_threads2_np1)
+set_tests_properties(parallel_2d_threads2_np1 PROPERTIES PROCESSORS 2)
 # A run split at a checkpoint and resumed on 3 ranks ends in the straight 2-rank run's state.
 set(RESTART_CASE_2D ${SMALL_DAM_2D} -sph_output_interval 0.004 -sph_probe_interval 0.001 -tank_force true ${SPH_OPTS})
 list(REMOVE_ITEM RESTART_CASE_2D -ts_max_steps 300)

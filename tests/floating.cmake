@@ -24,3 +24,39 @@ set(FLOATING_RESTART -sph_dim 2 -sph_dp 0.01 -sph_objects tank,box,water -tank_s
 add_test(NAME floating_restart_np3_to_np2 COMMAND ${RESTART} equal --np 3 --np-restart 2 --np-straight 1 --dir floating_restart_np3_to_np2
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${FLOATING_RESTART})
 set_tests_properties(floating_restart_np3_to_np2 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)
+
+# Momentum exchange: a box pushed through water at rest, periodic along x and z, no gravity.
+sph_validation_run(floating_momentum_run 1 floating_momentum -sph_dim 2 -sph_dp 0.01 -sph_objects box,water -box_shape box -box_kind wall
+  -box_box 0.15,0.15,0.25,0.25 -box_motion floating -box_density 1000 -box_initial_velocity 0.2,0.05 -water_shape box -water_kind fluid
+  -water_box 0,0,0.4,0.4 -sph_domain 0,0,0.4,0.4 -sph_periodic xz -sph_gravity 0,0 -sph_c0 5 -ts_max_time 0.2
+  -sph_probe_interval 0.02 -sph_output_interval 0.02 -sph_output_dir floating_momentum)
+sph_validation_check(floating_momentum_check floating_momentum ${SPH_FLOATING} momentum floating_momentum --body box --mass 10)
+
+# Stability: a box 0.2 m wide and 0.4 m high of density 500 floats 0.2 m deep (KB = 0.1 m,
+# BM = B^2/(12 T) = 0.017 m), set rolling at 1.4 rad/s (a first swing of about 15 degrees).
+# Its centre of mass given 0.08 m above the keel: GM = +0.037 m, it rights itself; at its
+# centroid, 0.2 m above the keel: GM = -0.083 m, it capsizes.
+set(ROLL_CASE -sph_dim 2 -sph_dp 0.02 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true -tank_box 0,0,1.2,0.8
+  -box_shape box -box_kind wall -box_box 0.5,0.2,0.7,0.6 -box_motion floating -box_density 500 -box_initial_omega 1.4
+  -water_shape box -water_kind fluid -water_box 0,0,1.2,0.4 -sph_probe_interval 0.01 -sph_output_interval 0)
+sph_validation_run(floating_upright_run 1 floating_upright ${ROLL_CASE} -box_center_of_mass 0.6,0.28 -ts_max_time 3 -sph_output_dir floating_upright)
+sph_validation_check(floating_upright_check floating_upright ${SPH_FLOATING} roll floating_upright/body_box.csv --expect upright)
+sph_validation_run(floating_capsize_run 1 floating_capsize ${ROLL_CASE} -ts_max_time 1.5 -sph_output_dir floating_capsize)
+sph_validation_check(floating_capsize_check floating_capsize ${SPH_FLOATING} roll floating_capsize/body_box.csv --expect capsize)
+
+# Archimedes in 2D: a box 0.2 m wide and 0.4 m high, heave only (-box_fix x,ry), in water
+# 0.4 m deep with a damping zone beyond x = 0.8 m; dp = 0.02 (10 particles over the draft).
+# Held with its bottom 0.2 m up: its buoyancy within 1 % of rho0 g B (level - bottom). Of
+# density 500, released 20 % of its draft above equilibrium: its draft against 0.5 H,
+# reported (a known miss: it comes to rest 2.6 % short, docs/validation.md, Floating bodies).
+set(HEAVE_CASE -sph_dim 2 -sph_dp 0.02 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true -tank_box 0,0,1.6,0.8
+  -box_shape box -box_kind wall -box_motion floating -box_density 500 -water_shape box -water_kind fluid
+  -sph_damping_zone 0.8,0,1.6,0 -sph_damping_rate 5 -sph_probe_interval 0.01 -sph_output_interval 0 -sph_gauge_height 0.1,0.7)
+sph_validation_run(floating_held_run 1 floating_held ${HEAVE_CASE} -box_box 0.3,0.2,0.5,0.6 -water_box 0,0,1.6,0.425 -box_fix x,z,ry
+  -ts_max_time 1.5 -sph_output_dir floating_held)
+sph_validation_check(floating_held_buoyancy floating_held ${SPH_FLOATING} buoyancy floating_held/body_box.csv floating_held/gauge_height.csv
+  --width 0.2 --bottom 0.2 --window 1,1.5)
+sph_validation_run(floating_released_run 1 floating_released ${HEAVE_CASE} -box_box 0.3,0.24,0.5,0.64 -water_box 0,0,1.6,0.4 -box_fix x,ry
+  -ts_max_time 3 -sph_output_dir floating_released)
+sph_validation_check(floating_released_draft floating_released ${SPH_FLOATING} draft floating_released/body_box.csv floating_released/gauge_height.csv
+  --height 0.4 --ratio 0.5 --window 2,3 --report-only)

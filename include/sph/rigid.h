@@ -5,7 +5,7 @@
 #include <petscsys.h>
 #include "sph/compat.h"
 
-// The motion of a rigid body: the point x0 of the body at t = 0 is at
+// The motion of a rigid body [21]: the point x0 of the body at t = 0 is at
 //   x = X + R (x0 - X0),  v = V + w x r,  a = A + alpha x r + w x (w x r),  r = R (x0 - X0).
 typedef struct {
   PetscReal X0[3];    // centre of mass at t = 0 [m]
