@@ -228,11 +228,17 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
   }
   PetscCall(WallOptions(PetscOptionsObject, o));
   PetscCall(ForceOptions(PetscOptionsObject, geo->dim, o));
+  PetscBool motion_given; // read by MotionSetFromOptions, for walls
+  PetscCall(PetscOptionsHasName(NULL, prefix, "-motion", &motion_given));
+  PetscCheck(o->kind == KIND_WALL || !motion_given, comm, SPH_ERR_INPUT, "object %s: -%smotion is for wall objects (a prescribed motion or floating), and %s is fluid", o->name, prefix, o->name);
   PetscOptionsEnd();
 
   if (o->kind == KIND_WALL) {
     PetscCall(MotionSetFromOptions(comm, prefix, geo->dim, &o->motion));
-    if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
+    if (o->motion.type == MOTION_FLOATING) {
+      o->kind = KIND_FLOATING;
+      PetscCall(FloatingSetFromOptions(comm, o->name, geo->dim, &o->body));
+    } else if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
   if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
   if (o->sh.type == SHAPE_MESH) PetscCall(MeshSetUp(comm, o, &tf, &o->sh));
@@ -351,6 +357,7 @@ PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, PetscInt dim, Geometry *geo
     if (o->kind == KIND_FLUID) geo->Hmax = PetscMax(geo->Hmax, o->extent[5] - o->extent[2]);
     else geo->nwall++;
     if (o->kind == KIND_MOVING) geo->nmoving++;
+    if (o->kind == KIND_FLOATING) geo->nfloating++;
     for (PetscInt d = 0; d < 3; d++) {
       geo->lo[d] = g ? PetscMin(geo->lo[d], o->lo[d]) : o->lo[d];
       geo->hi[d] = g ? PetscMax(geo->hi[d], o->hi[d]) : o->hi[d];
@@ -387,7 +394,7 @@ PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer)
     const GeometryObject *o = &geo->obj[g];
     PetscCall(ShapeDescribe(&o->sh, desc, sizeof(desc)));
     if (o->kind == KIND_FLUID) PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): fluid %s: %" PetscInt64_FMT " particles, %" PetscInt64_FMT " sites carved out by walls\n", o->name, g, desc, o->count, o->carved));
-    else PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): %s %s: %" PetscInt64_FMT " particles\n", o->name, g, o->kind == KIND_WALL ? "wall" : "moving wall", desc, o->count));
+    else PetscCall(PetscViewerASCIIPrintf(viewer, "%s (group %" PetscInt_FMT "): %s %s: %" PetscInt64_FMT " particles\n", o->name, g, o->kind == KIND_WALL ? "wall" : (o->kind == KIND_MOVING ? "moving wall" : "floating body"), desc, o->count));
     if (o->kind == KIND_MOVING) {
       PetscCall(PetscViewerASCIIPushTab(viewer));
       PetscCall(MotionView(&o->motion, viewer));
@@ -461,7 +468,10 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     // A moving wall starts with its law's velocity; MotionEvaluate gives x = x0 at t = 0.
     MotionEvaluate(&o->motion, s.x, 0, x, &pf.v[3 * i], a);
     for (PetscInt d = 0; d < 3; d++) pf.x[3 * i + d] = pf.x0[3 * i + d] = s.x[d];
-    GeometryGhostOffset(geo, s.group, dom->periodic, s.x, &pf.ghost[3 * i]);
+    // A face is a seam only where the object spans the period: a body inside a periodic flow has faces.
+    PetscBool seam[3];
+    for (PetscInt d = 0; d < 3; d++) seam[d] = (PetscBool)(dom->periodic[d] && o->pbox[d] <= dom->lo[d] + 0.5 * geo->dp && o->pbox[d + 3] >= dom->hi[d] - 0.5 * geo->dp);
+    GeometryGhostOffset(geo, s.group, seam, s.x, &pf.ghost[3 * i]);
     pf.p[i]     = HydrostaticPressure(geo, ph, s.group, s.x);
     pf.rho[i]   = PhysicsDensity(ph, pf.p[i]);
     pf.m[i]     = PhysicsParticleMass(ph, pf.rho[i], geo->dp);
