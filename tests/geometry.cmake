@@ -68,7 +68,18 @@ endforeach()
 # water moved against the column so that its wall particles and their ghost nodes take part.
 set(OBSTACLE_CASE ${PROJECT_SOURCE_DIR}/cases/dam_break_obstacle.opts)
 add_test(NAME geometry_mesh_obstacle_bitwise COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py same --np 2 --steps 40 --dir mesh_obstacle
-  --replace ${OBSTACLE_CASE} "${PROJECT_SOURCE_DIR}/cases/dam_break_mesh.opts -obstacle_file ${PROJECT_SOURCE_DIR}/cases/obstacle_mm.stl"
+  "--replace=${OBSTACLE_CASE}=${PROJECT_SOURCE_DIR}/cases/dam_break_mesh.opts -obstacle_file ${PROJECT_SOURCE_DIR}/cases/obstacle_mm.stl"
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> -options_file ${OBSTACLE_CASE} -sph_dp 0.02 -water_box 0.5,0.2,0,0.88,0.4,0.3
   -sph_output_interval 0.004 -sph_probe_interval 0.001 -obstacle_force true -sph_monitor 0 ${SPH_OPTS})
 set_tests_properties(geometry_mesh_obstacle_bitwise PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 2)
+# A floating body read from a file (a box in mm, like the obstacle's) moves as the floating box
+# object does, bitwise, over 40 steps of the small dam break on 2 ranks.
+execute_process(COMMAND ${MAKE_STL} box 250,0,80,290,20,120 ${GEO_D}/mesh_float_mm.stl COMMAND_ERROR_IS_FATAL ANY)
+file(WRITE ${GEO_D}/mesh_float_box.opts "-box_shape box\n-box_box 0.25,0,0.08,0.29,0.02,0.12\n")
+file(WRITE ${GEO_D}/mesh_float_mesh.opts "-box_shape mesh\n-box_file ${GEO_D}/mesh_float_mm.stl\n-box_scale 0.001\n")
+add_test(NAME geometry_mesh_floating_bitwise COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py same --np 2 --steps 40 --dir mesh_floating
+  --replace=${GEO_D}/mesh_float_box.opts=${GEO_D}/mesh_float_mesh.opts
+  -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> -sph_dp 0.00714375 -sph_objects tank,column,box -tank_shape box -tank_kind wall -tank_hollow true
+  -tank_box 0,0,0,0.3429,0.02286,0.142875 -column_shape box -column_kind fluid -column_box 0,0,0,0.2,0.02286,0.06
+  -options_file ${GEO_D}/mesh_float_box.opts -box_kind wall -box_motion floating -box_density 500 -sph_output_interval 0.002 -sph_monitor 0 ${SPH_OPTS})
+set_tests_properties(geometry_mesh_floating_bitwise PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 2)

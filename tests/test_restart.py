@@ -5,9 +5,9 @@ end in exactly the state of the same run done in one go.
   test_restart.py equal   --np 2 --np-restart 3 [--np-straight 1] -- <mpiexec> <sph> <case options...>
   test_restart.py kill    --np 2 -- ...   (SIGKILL while writing a checkpoint, restart from latest)
   test_restart.py sigterm --np 2 -- ...   (SIGTERM: checkpoint and exit 0 within seconds)
-  test_restart.py same    --np 2 --replace OLD NEW -- ...   (no restart: the run with the
-                          argument OLD replaced by the arguments NEW (split at spaces), e.g.
-                          another options file, ends in exactly the state of the run as given)
+  test_restart.py same    --np 2 --replace=OLD=NEW [--replace=...] -- ...   (no restart: the run
+                          with each argument OLD replaced by the arguments NEW (split at spaces),
+                          e.g. another options file, ends in exactly the state of the run as given)
 
 The case options must make a run of -ts_max_steps N deterministic; the script adds
 -ts_max_steps, -sph_output_dir and the checkpoint options.
@@ -32,7 +32,7 @@ ap.add_argument("--np-restart", type=int, default=None)
 ap.add_argument("--np-straight", type=int, default=None, help="ranks of the straight run (default --np)")
 ap.add_argument("--steps", type=int, default=200)
 ap.add_argument("--dir", default="restart_test")
-ap.add_argument("--replace", nargs=2, metavar=("OLD", "NEW"), help="same: the argument OLD of the case is NEW (split at spaces) in the second run")
+ap.add_argument("--replace", action="append", default=[], metavar="OLD=NEW", help="same: the argument OLD of the case is NEW (split at spaces) in the second run; repeatable; give it as --replace=OLD=NEW, as OLD may start with '-'")
 argv = sys.argv[1:]
 if "--" not in argv:
     ap.error("give the command after --")
@@ -97,10 +97,11 @@ n, half = a.steps, a.steps // 2
 run(a.np_straight or a.np, straight, "-ts_max_steps", str(n))
 
 if a.mode == "same":
-    old, new = a.replace
-    check(old in case, f"the case has the argument {old}")
-    run(a.np, split, "-ts_max_steps", str(n), case=[w for c in case for w in (new.split() if c == old else [c])])
-    compare(straight, split, f"{new} instead of {old}")
+    swap = dict(r.split("=", 1) for r in a.replace)
+    for old in swap:
+        check(case.count(old) == 1, f"the case has the argument {old} once")
+    run(a.np, split, "-ts_max_steps", str(n), case=[w for c in case for w in (swap[c].split() if c in swap else [c])])
+    compare(straight, split, "; ".join(f"{new} instead of {old}" for old, new in swap.items()))
 elif a.mode == "equal":
     run(a.np, split, "-ts_max_steps", str(half))
     check(os.path.exists(os.path.join(split, "checkpoint_000000.h5")), "a checkpoint at the end of the first half")
