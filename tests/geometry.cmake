@@ -60,8 +60,10 @@ execute_process(COMMAND ${MAKE_STL} sheet 0,0,3000,1000,503 ${GEO_D}/mesh_sheet.
 foreach(case box sphere sheet)
   sph_mpi_test(geometry_mesh_${case} 1 $<TARGET_FILE:test_mesh> -test_case ${case} -test_mesh_dir ${GEO_D})
 endforeach()
+# Real models no one here wrote: Debian's assimp-testmodels (tools/install-deps installs it).
+set(ASSIMP_MODELS /usr/share/assimp/models CACHE PATH "assimp-testmodels' folder, for the mesh tests")
 foreach(np 1 3)
-  sph_mpi_test(geometry_mesh_model_np${np} ${np} $<TARGET_FILE:test_mesh> -test_case model)
+  sph_mpi_test(geometry_mesh_model_np${np} ${np} $<TARGET_FILE:test_mesh> -test_case model -test_models ${ASSIMP_MODELS})
 endforeach()
 # The obstacle case with its column read from cases/obstacle_mm.stl equals the box run bitwise
 # (particles, ids, positions, velocities, densities and the column's force), at dp = 0.02 m, the

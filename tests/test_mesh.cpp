@@ -13,15 +13,17 @@
 //           offsets to 1e-12 m), all below (above) it, the count within A dp / dp^3 of the
 //           layer's volume with its rounded rim, A t + P pi t^2 / 4 + 2 pi t^3 / 3;
 //   model   a model of Debian's assimp-testmodels (a Blender OBJ) filled with fluid: N dp^3
-//           within A dp of its enclosed volume, the same particles on every rank count;
+//           within A dp of its enclosed volume, the same particles on every rank count; its
+//           PLY cubes (ASCII, binary) make the particles of the box object of their faces;
 //   speed   the set-up time of a mesh filled with fluid (printed, not checked).
-// -test_mesh_dir: the folder of the STL files (tools/make_stl.py, written by tests/geometry.cmake).
+// -test_mesh_dir: the folder of the STL files (tools/make_stl.py, written by tests/geometry.cmake);
+// -test_models: assimp-testmodels' folder (default /usr/share/assimp/models).
 #include "geometry_cases.h"
 #include <petsctime.h>
 #include <algorithm>
 #include <array>
 
-static std::string dir = ".";
+static std::string dir = ".", models = "/usr/share/assimp/models"; // -test_mesh_dir, -test_models
 
 // k * unit as the option string: the STL files hold integers, read with -NAME_scale unit, so
 // the box object's faces are exactly the mesh's.
@@ -193,8 +195,8 @@ static PetscErrorCode TestSheet(MPI_Comm comm)
 
 static PetscErrorCode TestModel(MPI_Comm comm)
 {
-  // Blender's cylinder with a cone, 2 m tall: 256 triangles, at dp = 0.08 m.
-  const std::string opts = "-sph_dp 0.08 -sph_objects m -m_shape mesh -m_kind fluid -m_file /usr/share/assimp/models/OBJ/empty_mat.obj -m_translate 0,0,1";
+  // Blender's cylinder with a cap, 2 m tall: 256 triangles, at dp = 0.08 m.
+  const std::string opts = "-sph_dp 0.08 -sph_objects m -m_shape mesh -m_kind fluid -m_file " + models + "/OBJ/empty_mat.obj -m_translate 0,0,1";
   const double      dp   = 0.08;
   Geometry          geo;
   ParticleMap       all, serial;
@@ -218,6 +220,16 @@ static PetscErrorCode TestModel(MPI_Comm comm)
   }
   PetscCall(Check(comm, same, "particles and ids equal those made on one rank"));
   PetscCall(GeometryDestroy(&geo));
+  for (const char *ply : {"cube.ply", "cube_binary.ply"}) { // PLY, ASCII and binary: the unit cube in quads
+    Geometry    gb;
+    ParticleMap pb;
+    PetscCall(BuildCase(comm, "-sph_dp 0.1 -sph_objects m -m_shape mesh -m_kind fluid -m_translate 0.013,0.021,0.007 -m_file " + models + "/PLY/" + ply, &geo, all));
+    PetscCall(BuildCase(comm, "-sph_dp 0.1 -sph_objects m -m_shape box -m_kind fluid -m_box 0.013,0.021,0.007,1.013,1.021,1.007", &gb, pb));
+    PetscCall(PetscPrintf(comm, "PLY/%s: %" PetscInt64_FMT " triangles, volume %.17g m^3, N = %" PetscInt64_FMT " (box object %" PetscInt64_FMT ")\n", ply, MeshGetInfo(geo.obj[0].sh.mesh)->triangles, MeshGetInfo(geo.obj[0].sh.mesh)->volume, geo.count, gb.count));
+    PetscCall(Check(comm, !all.empty() && all == pb && std::fabs(MeshGetInfo(geo.obj[0].sh.mesh)->volume - 1) <= 1e-12, "the unit cube's volume and the box object's particles"));
+    PetscCall(GeometryDestroy(&geo));
+    PetscCall(GeometryDestroy(&gb));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -257,6 +269,9 @@ static PetscErrorCode RunTest(void)
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_case", test, sizeof(test), NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_mesh_dir", buf, sizeof(buf), NULL));
   dir = buf;
+  std::snprintf(buf, sizeof(buf), "%s", models.c_str());
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-test_models", buf, sizeof(buf), NULL));
+  models = buf;
   PetscCall(PetscEListFind(5, cases, test, &which, &found));
   const MPI_Comm comm = PETSC_COMM_WORLD;
   PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -test_case %s", test);
