@@ -326,12 +326,12 @@ PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const RhsWork *w, con
   PetscFunctionBeginUser;
   if (!bo->n) PetscFunctionReturn(PETSC_SUCCESS);
   mine.clear();
-  // Fluid and the walls of other objects push a body; its own particles do not.
-  const auto pulls = [](PetscInt k) { return KindFluidSide(k) || k == KIND_WALL || k == KIND_MOVING; };
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= st->n || w->kind[s] != KIND_FLOATING) continue;
-    PetscReal fp[3], fv[3], x[3] = {cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
+    // Fluid, walls and other bodies push a body; its own particles do not.
+    const auto pulls = [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]) || (KindIsWall(w->kind[t]) && w->group[t] != w->group[s]); };
+    PetscReal  fp[3], fv[3], x[3] = {cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
     if (!RhsWallForce(bo->ph, w, cl, s, pulls, fp, fv)) continue;
     const PetscInt k = bo->of_group[st->group[i]];
     DomainNearestImage(bo->dom, bo->body[k].rm.X, x);

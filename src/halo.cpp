@@ -18,7 +18,7 @@ PetscErrorCode HaloDestroy(Halo *halo)
   PetscFunctionBeginUser;
   PetscCall(PetscSFDestroy(&halo->sf));
   if (halo->unit != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->unit));
-  PetscCall(PetscFree4(halo->state, halo->m, halo->kind, halo->gid));
+  PetscCall(PetscFree5(halo->state, halo->m, halo->kind, halo->group, halo->gid));
   PetscCall(PetscFree2(halo->image, halo->shift));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -176,30 +176,32 @@ static PetscErrorCode HaloBuildSF(Halo *halo, MPI_Comm comm, const Domain *dom, 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// The ghosts' state, mass, kind and id from their owners.
-static PetscErrorCode HaloFill(Halo *halo, PetscInt nghost, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt64 gid[])
+// The ghosts' state, mass, kind, group and id from their owners.
+static PetscErrorCode HaloFill(Halo *halo, PetscInt nghost, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt group[], const PetscInt64 gid[])
 {
   PetscFunctionBeginUser;
   PetscInt cap = halo->cap;
   if (StateGrow(nghost, &cap)) {
-    PetscCall(PetscFree4(halo->state, halo->m, halo->kind, halo->gid));
+    PetscCall(PetscFree5(halo->state, halo->m, halo->kind, halo->group, halo->gid));
     halo->cap = cap;
-    PetscCall(PetscMalloc4(STATE_DOF * halo->cap, &halo->state, halo->cap, &halo->m, halo->cap, &halo->kind, halo->cap, &halo->gid));
+    PetscCall(PetscMalloc5(STATE_DOF * halo->cap, &halo->state, halo->cap, &halo->m, halo->cap, &halo->kind, halo->cap, &halo->group, halo->cap, &halo->gid));
   }
   halo->n = nghost;
   PetscCall(PetscSFBcastBegin(halo->sf, MPIU_REAL, m, halo->m, MPI_REPLACE));
   PetscCall(PetscSFBcastBegin(halo->sf, MPIU_INT, kind, halo->kind, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(halo->sf, MPIU_INT, group, halo->group, MPI_REPLACE));
   PetscCall(PetscSFBcastBegin(halo->sf, MPIU_INT64, gid, halo->gid, MPI_REPLACE));
   PetscCall(PetscSFBcastBegin(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, MPIU_REAL, m, halo->m, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT, kind, halo->kind, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT, group, halo->group, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, MPIU_INT64, gid, halo->gid, MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(halo->sf, halo->unit, u, halo->state, MPI_REPLACE));
   HaloShiftImages(halo);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt nown, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt64 gid[])
+PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt nown, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt group[], const PetscInt64 gid[])
 {
   PetscMPIInt           rank, nfrom, *fromranks;
   PetscInt             *fromdata, nghost = 0;
@@ -213,7 +215,7 @@ PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt 
   PetscCall(HaloBuildSF(halo, comm, dom, nown, sends, nfrom, fromranks, fromdata, nghost));
   PetscCall(PetscFree(fromranks));
   PetscCall(PetscFree(fromdata));
-  PetscCall(HaloFill(halo, nghost, u, m, kind, gid));
+  PetscCall(HaloFill(halo, nghost, u, m, kind, group, gid));
   PetscCall(PetscLogEventEnd(SPH_HaloBuild, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

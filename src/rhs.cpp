@@ -38,7 +38,7 @@ PetscErrorCode RhsDestroy(Rhs *rhs)
 
   PetscFunctionBeginUser;
   PetscCall(PetscFree6(w->v, w->rho, w->p, w->c, w->m, w->kind));
-  PetscCall(PetscFree3(w->P, w->V, w->flows));
+  PetscCall(PetscFree4(w->P, w->V, w->flows, w->group));
   PetscCall(PetscFree(w->active));
   PetscCall(NeighbourListsDestroy(&w->lists));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -50,10 +50,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscInt cap = w->cap;
   if (StateGrow(n, &cap)) {
     PetscCall(PetscFree6(w->v, w->rho, w->p, w->c, w->m, w->kind));
-    PetscCall(PetscFree3(w->P, w->V, w->flows));
+    PetscCall(PetscFree4(w->P, w->V, w->flows, w->group));
     w->cap = cap;
     PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->p, w->cap, &w->c, w->cap, &w->m, w->cap, &w->kind));
-    PetscCall(PetscMalloc3(w->cap, &w->P, w->cap, &w->V, w->cap, &w->flows));
+    PetscCall(PetscMalloc4(w->cap, &w->P, w->cap, &w->V, w->cap, &w->flows, w->cap, &w->group));
   }
   if (ncell > w->ncell_cap) { // a rebalance may give the rank a larger cell grid
     PetscCall(PetscFree(w->active));
@@ -185,6 +185,7 @@ static void Gather(Rhs *rhs, const State *st, const Halo *halo, const CellList *
     w->m[s] = i < nown ? st->m[i] : halo->m[i - nown];
     PairParticleSetEOS(rhs->ph, s, ui[STATE_RHO], w->m, w->rho, w->p, w->c, w->P, w->V);
     w->kind[s]  = i < nown ? st->kind[i] : halo->kind[i - nown];
+    w->group[s] = i < nown ? st->group[i] : halo->group[i - nown];
     w->flows[s] = KindFlows(w->kind[s]);
   }
 }

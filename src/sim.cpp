@@ -341,7 +341,7 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   PetscCall(DomainImbalance(&sim->dom, sim->st.n, sim->st.kind, &imb)); // as it stands until the next rebuild
   sim->imbalance_max = PetscMax(sim->imbalance_max, imb);
   PetscCall(VecGetArrayRead(sim->st.U, &u));
-  PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->comm, sim->st.n, u, sim->st.m, sim->st.kind, sim->st.gid));
+  PetscCall(HaloBuild(&sim->halo, &sim->dom, sim->comm, sim->st.n, u, sim->st.m, sim->st.kind, sim->st.group, sim->st.gid));
   PetscCall(VecRestoreArrayRead(sim->st.U, &u));
   PetscCall(BoundaryRebuild(&sim->bnd, sim->st.sw, sim->halo.n, sim->cl.ncell));
   sim->nrebuild++;

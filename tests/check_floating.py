@@ -28,6 +28,13 @@
       the wave period of its heave, its pitch and the incident wave (the gauge upstream), the
       heave response amplitude (heave over wave amplitude), and its drift. Reported, with a plot
       of heave, pitch and the wave against time; nothing asserted.
+  check_floating.py rest CSV --height H --floor Z --dp DP
+      A box heavier than water sinking onto a fixed floor at Z: its bottom (z - H/2) never
+      below the floor's face, and at the end at rest (below 0.02 m/s) within 2 dp above it.
+  check_floating.py contact DIR --groups G1,G2 --dp DP [--min 0.5]
+      Two objects (their groups, -sph_objects order from 0) that meet: in every snapshot of
+      DIR the closest pair of their particles at least min dp apart (no body through another),
+      and in the last one closer than 1.5 dp (they touch).
 Exit status 1 if a check fails.
 """
 import argparse
@@ -207,6 +214,31 @@ def response(a):
         print(f"plot: {a.plot}")
 
 
+def rest(a):
+    d = np.genfromtxt(a.csv, delimiter=",", names=True)
+    bottom = d["z"] - a.height / 2
+    speed = np.sqrt(d["vx"] ** 2 + d["vy"] ** 2 + d["vz"] ** 2)
+    print(f"{len(d)} rows to t = {d['time'][-1]:.3g} s: bottom from {bottom[0]:.4f} m to {bottom[-1]:.4f} m (lowest {bottom.min():.4f}), "
+          f"fastest {speed.max():.3f} m/s, at the end {speed[-1]:.4f} m/s")
+    check(bottom.min() >= a.floor, f"never through the floor: lowest bottom {bottom.min() - a.floor:+.4f} m from its face")
+    check(speed[-1] < 0.02 and bottom[-1] - a.floor <= 2 * a.dp, f"at rest on it: {speed[-1]:.4f} m/s, {(bottom[-1] - a.floor) / a.dp:.2f} dp above")
+
+
+def contact(a):
+    g1, g2 = (int(s) for s in a.groups.split(","))
+    closest = []
+    for path in sorted(glob.glob(os.path.join(a.dir, "particles_*.h5"))):
+        with h5py.File(path, "r") as h:
+            group, x = h["group"][:].ravel(), h["position"][:]
+        p, q = x[group == g1], x[group == g2]
+        d2 = ((p[:, None, :] - q[None, :, :]) ** 2).sum(axis=2)
+        closest.append(np.sqrt(d2.min()) / a.dp)
+    closest = np.array(closest)
+    print(f"{len(closest)} snapshots: the closest particles of groups {g1} and {g2}, in dp: " + " ".join(f"{c:.2f}" for c in closest))
+    check(closest.min() >= a.min, f"no body through the other: closest {closest.min():.2f} dp >= {a.min:g}")
+    check(closest[-1] < 1.5, f"they touch at the end: {closest[-1]:.2f} dp < 1.5")
+
+
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 sub = ap.add_subparsers(dest="mode", required=True)
 s = sub.add_parser("spin")
@@ -232,7 +264,13 @@ s = sub.add_parser("response")
 s.add_argument("csv"); s.add_argument("gauge_csv")
 s.add_argument("--period", type=float, required=True); s.add_argument("--window", required=True)
 s.add_argument("--gauge", default="h_04"); s.add_argument("--plot")
+s = sub.add_parser("rest")
+s.add_argument("csv"); s.add_argument("--height", type=float, required=True); s.add_argument("--floor", type=float, required=True)
+s.add_argument("--dp", type=float, required=True)
+s = sub.add_parser("contact")
+s.add_argument("dir"); s.add_argument("--groups", required=True); s.add_argument("--dp", type=float, required=True)
+s.add_argument("--min", type=float, default=0.5)
 a = ap.parse_args()
-{"spin": spin, "draft": draft, "buoyancy": buoyancy, "momentum": momentum, "roll": roll, "response": response}[a.mode](a)
+{"contact": contact, "rest": rest, "spin": spin, "draft": draft, "buoyancy": buoyancy, "momentum": momentum, "roll": roll, "response": response}[a.mode](a)
 print("FAILED: " + "; ".join(failed) if failed else "all checks passed")
 sys.exit(1 if failed else 0)

@@ -15,8 +15,9 @@ sph_validation_run(floating_spin_half_run 1 floating_spin_half ${SPIN_CASE} -sph
 sph_validation_check(floating_spin_check "floating_spin;floating_spin_half" ${SPH_FLOATING} spin floating_spin/body_body.csv floating_spin_half/body_body.csv
   --inertia ${SPIN_INERTIA} --omega ${SPIN_OMEGA})
 
-# A box moving and turning in a 2D tank across the borders of 3 ranks, restarted on 2: the
-# straight 1-rank run's state and body_box.csv, bitwise.
+# A box moving and turning in a 2D tank across the borders of the ranks: run on 3 ranks and
+# restarted on 2, the straight 1-rank run's state and body_box.csv, bitwise; run on 2 and
+# restarted on 3, the straight 3-rank run's.
 set(FLOATING_RESTART -sph_dim 2 -sph_dp 0.01 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true
   -tank_box 0,0,0.6,0.4 -box_shape box -box_kind wall -box_box 0.15,0.2,0.27,0.3 -box_motion floating -box_density 600
   -box_initial_velocity 0.5,-0.2 -box_initial_omega 2 -water_shape box -water_kind fluid -water_box 0,0,0.6,0.25
@@ -32,7 +33,8 @@ sph_validation_run(floating_momentum_run 1 floating_momentum -sph_dim 2 -sph_dp 
   -sph_probe_interval 0.02 -sph_output_interval 0.02 -sph_output_dir floating_momentum)
 sph_validation_check(floating_momentum_check floating_momentum ${SPH_FLOATING} momentum floating_momentum --body box --mass 10)
 
-# Stability: a box 0.2 m wide and 0.4 m high of density 500 floats 0.2 m deep (KB = 0.1 m,
+# Walls hold bodies: a box of density 2000 sinks onto the tank's floor and stays on it. And
+# stability: a box 0.2 m wide and 0.4 m high of density 500 floats 0.2 m deep (KB = 0.1 m,
 # BM = B^2/(12 T) = 0.017 m), set rolling at 1.4 rad/s (a first swing of about 15 degrees).
 # Its centre of mass given 0.08 m above the keel: GM = +0.037 m, it rights itself; at its
 # centroid, 0.2 m above the keel: GM = -0.083 m, it capsizes.
@@ -41,6 +43,15 @@ set(ROLL_CASE -sph_dim 2 -sph_dp 0.02 -sph_objects tank,box,water -tank_shape bo
   -water_shape box -water_kind fluid -water_box 0,0,1.2,0.4 -sph_probe_interval 0.01 -sph_output_interval 0)
 sph_validation_run(floating_upright_run 1 floating_upright ${ROLL_CASE} -box_center_of_mass 0.6,0.28 -ts_max_time 3 -sph_output_dir floating_upright)
 sph_validation_check(floating_upright_check floating_upright ${SPH_FLOATING} roll floating_upright/body_box.csv --expect upright)
+sph_validation_run(floating_sink_run 1 floating_sink ${ROLL_CASE} -box_box 0.5,0.25,0.7,0.35 -box_density 2000 -box_initial_omega 0
+  -ts_max_time 1.2 -sph_output_dir floating_sink)
+sph_validation_check(floating_sink_check floating_sink ${SPH_FLOATING} rest floating_sink/body_box.csv --height 0.1 --floor 0 --dp 0.02)
+# And bodies hold each other: a box of density 2000 sinks onto one of 3000 lying on the floor.
+sph_validation_run(floating_stack_run 1 floating_stack -sph_dim 2 -sph_dp 0.02 -sph_objects tank,a,b,water -tank_shape box -tank_kind wall
+  -tank_hollow true -tank_box 0,0,1.2,0.8 -a_shape box -a_kind wall -a_box 0.5,0.02,0.7,0.12 -a_motion floating -a_density 3000
+  -b_shape box -b_kind wall -b_box 0.56,0.24,0.64,0.32 -b_motion floating -b_density 2000 -water_shape box -water_kind fluid
+  -water_box 0,0,1.2,0.4 -ts_max_time 1.5 -sph_probe_interval 0.01 -sph_output_interval 0.05 -sph_output_dir floating_stack)
+sph_validation_check(floating_stack_check floating_stack ${SPH_FLOATING} contact floating_stack --groups 1,2 --dp 0.02)
 sph_validation_run(floating_capsize_run 1 floating_capsize ${ROLL_CASE} -ts_max_time 1.5 -sph_output_dir floating_capsize)
 sph_validation_check(floating_capsize_check floating_capsize ${SPH_FLOATING} roll floating_capsize/body_box.csv --expect capsize)
 
@@ -60,3 +71,6 @@ sph_validation_run(floating_released_run 1 floating_released ${HEAVE_CASE} -box_
   -ts_max_time 3 -sph_output_dir floating_released)
 sph_validation_check(floating_released_draft floating_released ${SPH_FLOATING} draft floating_released/body_box.csv floating_released/gauge_height.csv
   --height 0.4 --ratio 0.5 --window 2,3 --report-only)
+add_test(NAME floating_restart_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --np-straight 3 --dir floating_restart_np2_to_np3
+  -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${FLOATING_RESTART})
+set_tests_properties(floating_restart_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)

@@ -14,6 +14,7 @@ typedef struct {
   PetscReal   *state;    // ghost state, STATE_DOF per ghost
   PetscReal   *m;        // ghost mass
   PetscInt    *kind;     // ghost kind
+  PetscInt    *group;    // ghost group (the object that made it)
   PetscInt64  *gid;      // ghost global ids
   PetscInt     nimage, image_cap; // ghosts that are periodic images, allocated slots
   PetscInt    *image;    // their ghost slots
@@ -34,8 +35,8 @@ static inline PetscReal HaloBoxDistance2(const PetscReal lo[3], const PetscReal 
 }
 // Finds, for each owned particle and each of its periodic images, the ranks whose box lies
 // within the halo width (this rank too, for an image), builds the SF, and fills the ghosts'
-// state, mass, kind and id from the nown owned particles' u (STATE_DOF each), m, kind, gid.
-PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt nown, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt64 gid[]);
+// state, mass, kind, group and id from the nown owned particles' u (STATE_DOF each), m, kind, group, gid.
+PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt nown, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt group[], const PetscInt64 gid[]);
 // Refreshes the ghosts' state from the owned state u.
 PetscErrorCode HaloUpdateBegin(Halo *halo, const PetscReal u[]);
 PetscErrorCode HaloUpdateEnd(Halo *halo, const PetscReal u[]);

@@ -12,7 +12,7 @@ typedef struct {
   PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle)
   PetscReal *flows;     // 1 where KindFlows, else 0: a double, so that the pair loop gathers it
                         // as it gathers the rest (AVX2 emulated gathers take one width)
-  PetscInt  *kind;
+  PetscInt  *kind, *group;
   PetscBool *active;    // per local cell: holds a particle that is not a fixed wall
   PetscInt   ncell_cap; // cells active has room for
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
@@ -25,7 +25,7 @@ static inline PairParticle RhsPairParticle(const RhsWork *w, PetscInt s)
 }
 
 // The force per unit mass [4] (PairLoad) on the particle at sorted position s from its
-// neighbours whose kind pulls(kind) accepts, pressure part into fp and viscous part into fv
+// neighbours t (sorted positions) that pulls(t) accepts, pressure part into fp and viscous part into fv
 // (zeroed first), with the thread's neighbour lists. Returns how many neighbours acted.
 template <class Pulls>
 static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const CellList *cl, PetscInt s, Pulls pulls, PetscReal fp[3], PetscReal fv[3])
@@ -39,7 +39,7 @@ static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const C
   for (PetscInt d = 0; d < 3; d++) fp[d] = fv[d] = 0;
   for (PetscInt q = 0; q < n; q++) {
     const NeighbourIndex t = nb[q];
-    if (!pulls(w->kind[t])) continue;
+    if (!pulls(t)) continue;
     const PetscReal dx[3] = {bx[q], by[q], bz[q]};
     const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
     PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, RhsPairParticle(w, t), fp, fv);
