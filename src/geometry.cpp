@@ -94,7 +94,7 @@ static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscInt dim, P
 }
 
 // The options of a mesh read from a CAD file (prefix "NAME_"), within the object's options block.
-static PetscErrorCode MeshOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, Shape *sh, MeshTransform *tf)
+static PetscErrorCode MeshOptions(PetscOptionItems *PetscOptionsObject, const char name[], Shape *sh, MeshTransform *tf)
 {
   const MPI_Comm comm   = PetscOptionsObject->comm;
   const char    *prefix = PetscOptionsObject->prefix;
@@ -103,7 +103,6 @@ static PetscErrorCode MeshOptions(PetscOptionItems *PetscOptionsObject, const ch
   PetscBool      set;
 
   PetscFunctionBeginUser;
-  PetscCheck(dim == 3, comm, SPH_ERR_INPUT, "object %s: -%sshape mesh has no 2D form (-sph_dim 2): meshes are read in 3D only", name, prefix);
   PetscCall(PetscOptionsString("-file", "Mesh file: STL (ASCII or binary), OBJ, PLY or another format assimp reads (required)", NULL, "", sh->file, sizeof(sh->file), &set));
   PetscCheck(set, comm, SPH_ERR_INPUT, "object %s: -%sfile is required with -%sshape mesh", name, prefix, prefix);
   PetscCall(PetscMemzero(tf, sizeof(*tf)));
@@ -119,15 +118,16 @@ static PetscErrorCode MeshOptions(PetscOptionItems *PetscOptionsObject, const ch
   PetscCheck(len > 0, comm, SPH_ERR_INPUT, "object %s: -%srotate: the axis must not be zero", name, prefix);
   for (PetscInt d = 0; d < 3; d++) tf->axis[d] = rot[d] / len;
   tf->angle = rot[3];
-  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-translate", "Translation x,y,z after scaling and rotating [m] (default 0,0,0)", dim, SPACE_POINTS, tf->translate, PETSC_FALSE, PETSC_FALSE, NULL));
+  // In 2D too the file is 3D: x,y,z places it, and the object is its section y = 0.
+  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-translate", "Translation x,y,z after scaling and rotating [m] (2D too: the object is the section y = 0 of the moved mesh) (default 0,0,0)", 3, SPACE_POINTS, tf->translate, PETSC_FALSE, PETSC_FALSE, NULL));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 // A mesh object's file read; what it fills needs a closed surface.
-static PetscErrorCode MeshSetUp(MPI_Comm comm, const GeometryObject *o, const MeshTransform *tf, Shape *sh)
+static PetscErrorCode MeshSetUp(MPI_Comm comm, PetscInt dim, const GeometryObject *o, const MeshTransform *tf, Shape *sh)
 {
   PetscFunctionBeginUser;
-  PetscCall(MeshRead(comm, o->name, sh->file, tf, &sh->mesh));
+  PetscCall(MeshRead(comm, o->name, sh->file, tf, dim, &sh->mesh));
   const MeshInfo *m = MeshGetInfo(sh->mesh);
   PetscCheck(!sh->side || m->oriented, comm, SPH_ERR_INPUT, "object %s: mesh file %s: its triangles' orientations disagree, so -%s_side has no front or back", o->name, sh->file, o->name);
   PetscCheck(m->closed || sh->side, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed: %" PetscInt64_FMT " boundary edges (of one triangle), %" PetscInt64_FMT " edges of more than two triangles; a %s needs the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall (or -NAME_side front|back for a wall on one side)");
@@ -223,7 +223,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCall(BedOptions(PetscOptionsObject, o->name, geo->dim, req, &o->sh.bed, &region_set));
     break;
   case SHAPE_MESH:
-    PetscCall(MeshOptions(PetscOptionsObject, o->name, geo->dim, &o->sh, &tf));
+    PetscCall(MeshOptions(PetscOptionsObject, o->name, &o->sh, &tf));
     break;
   }
   PetscCall(WallOptions(PetscOptionsObject, o));
@@ -241,7 +241,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     } else if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
   if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
-  if (o->sh.type == SHAPE_MESH) PetscCall(MeshSetUp(comm, o, &tf, &o->sh));
+  if (o->sh.type == SHAPE_MESH) PetscCall(MeshSetUp(comm, geo->dim, o, &tf, &o->sh));
   ShapeExtent(&o->sh, geo->dp, o->extent);
   for (PetscInt d = 0; d < 3; d++) GeometrySiteRange(geo, d, o->extent[d], o->extent[d + 3], &o->lo[d], &o->hi[d]);
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -5,6 +5,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -30,13 +31,19 @@ typedef CGAL::Surface_mesh<Point>                           TriMesh;
 typedef CGAL::Side_of_triangle_mesh<TriMesh, K>             SideOf;
 typedef SideOf::AABB_tree                                   Tree;
 typedef std::array<double, 3>                               Vec;
+typedef std::vector<K::Segment_3>::const_iterator           SegmentIt;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, SegmentIt>>> SegmentTree;
 
 struct MeshSurface {
-  TriMesh           tm;
-  Tree              tree;
-  SideOf           *side = nullptr; // closed meshes only
-  std::vector<Vec>  corner;         // 3 per face, in face-index order
-  MeshInfo          info;
+  TriMesh                    tm;
+  Tree                       tree;
+  SideOf                    *side = nullptr; // closed meshes only
+  std::vector<Vec>           corner;         // 3 per face, in face-index order
+  bool                       plane = false;  // 2D: the queries are on the section y = 0
+  std::vector<K::Segment_3>  segment;        // 2D: the section, a segment per triangle crossing y = 0
+  std::vector<Vec>           normal;         // 2D: each segment's unit normal in the plane, outwards
+  SegmentTree                stree;
+  MeshInfo                   info;
 };
 
 static Vec Sub(const Vec &a, const Vec &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -148,7 +155,40 @@ static void Build(const std::vector<double> &xyz, const std::vector<PetscInt> &t
   }
 }
 
-PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, MeshSurface **mesh)
+// 2D: the section of the surface with the plane y = 0, a segment per triangle that crosses it
+// (triangles in the plane are left out; an edge in it counts once), each with the normal of its triangle turned into the
+// plane; its length is the perimeter, and by the divergence theorem its area sum (m . n) L / 2.
+static void BuildSection(MeshSurface *m)
+{
+  for (size_t f = 0; f < m->corner.size() / 3; f++) {
+    const Vec       *c = &m->corner[3 * f];
+    std::vector<Vec> pts;
+    for (int e = 0; e < 3; e++) {
+      const Vec &a = c[e], &b = c[(e + 1) % 3];
+      if (a[1] == 0) pts.push_back(a);
+      if ((a[1] < 0 && b[1] > 0) || (a[1] > 0 && b[1] < 0)) {
+        const double t = a[1] / (a[1] - b[1]);
+        pts.push_back({a[0] + t * (b[0] - a[0]), 0.0, a[2] + t * (b[2] - a[2])});
+      }
+    }
+    // An edge in the plane is shared by two triangles: the one on the side y > 0 gives it.
+    const int in_plane = (c[0][1] == 0) + (c[1][1] == 0) + (c[2][1] == 0);
+    if (pts.size() != 2 || pts[0] == pts[1] || (in_plane == 2 && c[0][1] + c[1][1] + c[2][1] < 0)) continue;
+    const Vec    n3 = Cross(Sub(c[1], c[0]), Sub(c[2], c[0])), d = Sub(pts[1], pts[0]);
+    const double L = std::sqrt(Dot(d, d)), sgn = d[2] * n3[0] - d[0] * n3[2] >= 0 ? 1 : -1;
+    const Vec    n = {sgn * d[2] / L, 0.0, -sgn * d[0] / L}, mid = {0.5 * (pts[0][0] + pts[1][0]), 0.0, 0.5 * (pts[0][2] + pts[1][2])};
+    m->segment.emplace_back(Point(pts[0][0], 0, pts[0][2]), Point(pts[1][0], 0, pts[1][2]));
+    m->normal.push_back(n);
+    m->info.area += L;
+    m->info.volume += 0.5 * Dot(mid, n) * L;
+  }
+  m->info.segments = (PetscInt64)m->segment.size();
+  m->stree.insert(m->segment.begin(), m->segment.end());
+  m->stree.build();
+  m->stree.accelerate_distance_queries();
+}
+
+PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, PetscInt dim, MeshSurface **mesh)
 {
   PetscMPIInt           rank;
   std::vector<double>   xyz;
@@ -174,6 +214,14 @@ PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], con
   PetscCallMPI(MPI_Bcast(tri.data(), (PetscMPIInt)n[1], MPIU_INT, 0, comm));
   *mesh = new MeshSurface;
   Build(xyz, tri, *mesh);
+  if (dim == 2) {
+    MeshInfo *info = &(*mesh)->info;
+    (*mesh)->plane = true;
+    info->area = info->volume = 0;
+    BuildSection(*mesh);
+    PetscCheck(!(*mesh)->segment.empty(), comm, SPH_ERR_INPUT, "object %s: mesh file %s does not cross the plane y = 0 (its box spans y in [%g, %g]): in 2D an object is its section there", name, file, (double)info->bbox[1], (double)info->bbox[4]);
+    if (!info->closed) info->volume = 0;
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -190,7 +238,11 @@ const MeshInfo *MeshGetInfo(const MeshSurface *mesh) { return &mesh->info; }
 
 // Whether some point of the surface lies within distance r of p: the tree stops at the first
 // triangle the ball touches.
-static bool Within(const MeshSurface *m, const PetscReal p[3], PetscReal r) { return m->tree.do_intersect(K::Sphere_3(Point(p[0], p[1], p[2]), r * r)); }
+static bool Within(const MeshSurface *m, const PetscReal p[3], PetscReal r)
+{
+  const K::Sphere_3 ball(Point(p[0], p[1], p[2]), r * r);
+  return m->plane ? m->stree.do_intersect(ball) : m->tree.do_intersect(ball);
+}
 
 bool MeshHolds(const MeshSurface *m, const PetscReal p[3], PetscReal tol)
 {
@@ -245,12 +297,51 @@ static bool TieBefore(const Vec &a, const Vec &b)
   return false;
 }
 
+// 2 (q - x) for q the point of segment (a, b), unit normal n, nearest to x: within it x's
+// projection, -2 h n, exact for a segment along an axis (as TriangleOffset).
+static Vec SegmentOffset(const Vec &a, const Vec &b, const Vec &n, const Vec &x)
+{
+  const Vec    d = Sub(b, a);
+  const double t = Dot(Sub(x, a), d) / Dot(d, d), h = Dot(Sub(x, a), n);
+  if (t >= 0 && t <= 1) return {-2 * h * n[0] + 0.0, 0.0, -2 * h * n[2] + 0.0};
+  const Vec &e = t < 0 ? a : b;
+  return {2 * (e[0] - x[0]) + 0.0, 0.0, 2 * (e[2] - x[2]) + 0.0};
+}
+
+// Nearest for the 2D section: the segments in place of the triangles.
+static Vec NearestInPlane(const MeshSurface *m, const PetscReal x[3], Vec *normals)
+{
+  const Vec    X = {x[0], 0.0, x[2]};
+  const double r = std::sqrt(m->stree.squared_distance(Point(x[0], 0, x[2]))) * (1 + 1e-9) + 1e-12 * (1 + std::fabs(x[0]) + std::fabs(x[2]));
+  std::vector<SegmentIt> near;
+  std::vector<Vec>       offs;
+  m->stree.all_intersected_primitives(CGAL::Bbox_3(x[0] - r, -r, x[2] - r, x[0] + r, r, x[2] + r), std::back_inserter(near));
+  Vec    best{};
+  double best2 = -1;
+  for (SegmentIt it : near) {
+    const size_t i = it - m->segment.begin();
+    const Vec    a = {it->source().x(), 0.0, it->source().z()}, b = {it->target().x(), 0.0, it->target().z()};
+    const Vec    o = SegmentOffset(a, b, m->normal[i], X);
+    const double o2 = Dot(o, o);
+    offs.push_back(o);
+    if (best2 < 0 || o2 < best2 || (o2 == best2 && TieBefore(o, best))) best = o, best2 = o2;
+  }
+  *normals = {0, 0, 0};
+  for (size_t k = 0; k < near.size(); k++) {
+    const Vec d = Sub(offs[k], best), &n = m->normal[near[k] - m->segment.begin()];
+    if (Dot(d, d) <= 1e-20 * (best2 + Dot(X, X)))
+      for (int c = 0; c < 3; c++) (*normals)[c] += n[c];
+  }
+  return best;
+}
+
 // The offset 2 (q - x) to the nearest surface point q, and the sum of the unit normals of the
 // faces that q lies on (within round-off), for the side of x. The tree's nearest distance
 // bounds the candidates; each is measured again by TriangleOffset, so that ties are exact and
 // are broken by TieBefore, not by the tree's order.
 static Vec Nearest(const MeshSurface *m, const PetscReal x[3], Vec *normals)
 {
+  if (m->plane) return NearestInPlane(m, x, normals);
   const Vec    X = {x[0], x[1], x[2]};
   const double r = std::sqrt(m->tree.squared_distance(Point(x[0], x[1], x[2]))) * (1 + 1e-9) + 1e-12 * (1 + std::fabs(x[0]) + std::fabs(x[1]) + std::fabs(x[2]));
   std::vector<TriMesh::Face_index> near;

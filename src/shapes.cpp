@@ -333,7 +333,10 @@ PetscErrorCode ShapeDescribe(const Shape *o, char buf[], size_t len)
   } break;
   case SHAPE_MESH: {
     const MeshInfo *m = MeshGetInfo(o->mesh);
-    PetscCall(PetscSNPrintf(shape, sizeof(shape), "mesh %s: %" PetscInt64_FMT " triangles, box [%g, %g] x [%g, %g] x [%g, %g], area %g m^2, enclosed volume %g m^3%s", o->file, m->triangles, (double)m->bbox[0], (double)m->bbox[3], (double)m->bbox[1], (double)m->bbox[4], (double)m->bbox[2], (double)m->bbox[5], (double)m->area, (double)m->volume, o->hollow ? " (inner surface)" : ""));
+    char            sec[128] = "";
+    if (m->segments) PetscCall(PetscSNPrintf(sec, sizeof(sec), ", its section y = 0: %" PetscInt64_FMT " segments, perimeter %g m, area %g m^2", m->segments, (double)m->area, (double)m->volume));
+    else PetscCall(PetscSNPrintf(sec, sizeof(sec), ", area %g m^2, enclosed volume %g m^3", (double)m->area, (double)m->volume));
+    PetscCall(PetscSNPrintf(shape, sizeof(shape), "mesh %s: %" PetscInt64_FMT " triangles, box [%g, %g] x [%g, %g] x [%g, %g]%s%s", o->file, m->triangles, (double)m->bbox[0], (double)m->bbox[3], (double)m->bbox[1], (double)m->bbox[4], (double)m->bbox[2], (double)m->bbox[5], sec, o->hollow ? " (inner surface)" : ""));
   } break;
   }
   if (o->type == SHAPE_BATHYMETRY) PetscCall(PetscSNPrintf(wall, sizeof(wall), ", %" PetscInt_FMT " layers", o->layers));

@@ -57,7 +57,9 @@ execute_process(COMMAND ${MAKE_STL} box 0,0,0,2000,1000,1600 ${GEO_D}/mesh_ties.
 execute_process(COMMAND ${MAKE_STL} box 0,0,0,2,1,1.5 ${GEO_D}/mesh_unit.stl COMMAND_ERROR_IS_FATAL ANY)
 execute_process(COMMAND ${MAKE_STL} sphere 0.1,0.1,0.1,0.087 ${GEO_D}/mesh_sphere.stl --level 3 --binary COMMAND_ERROR_IS_FATAL ANY)
 execute_process(COMMAND ${MAKE_STL} sheet 0,0,3000,1000,503 ${GEO_D}/mesh_sheet.stl COMMAND_ERROR_IS_FATAL ANY)
-foreach(case box sphere sheet)
+execute_process(COMMAND ${MAKE_STL} box 30,-5000,10,2047,5000,1521 ${GEO_D}/mesh_box2d.stl COMMAND_ERROR_IS_FATAL ANY)
+execute_process(COMMAND ${MAKE_STL} box 0,-5000,0,2000,5000,1600 ${GEO_D}/mesh_ties2d.stl COMMAND_ERROR_IS_FATAL ANY)
+foreach(case box sphere sheet section)
   sph_mpi_test(geometry_mesh_${case} 1 $<TARGET_FILE:test_mesh> -test_case ${case} -test_mesh_dir ${GEO_D})
 endforeach()
 # Real models no one here wrote: Debian's assimp-testmodels (tools/install-deps installs it).

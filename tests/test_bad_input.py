@@ -102,7 +102,7 @@ TABLE = [
     ("mesh translation of 2 values", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_translate", "1,2"], r"object rock: -rock_translate takes x,y,z \(3 values\), got 2 values"),
     ("hollow mesh with a lid", ROCK + ["-rock_file", M("tet.stl"), "-rock_hollow", "true", "-rock_lid", "true"], r"object rock: -rock_lid: a mesh is closed by its own surface"),
     ("mesh outside the domain", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_scale", "0.02", "-rock_translate", "10,10,10", "-sph_domain", "-0.1,-0.1,-0.1,0.5,0.1,0.3"], r"object rock \(mesh file .*tet.stl\) lies entirely outside -sph_domain"),
-    ("a mesh in 2D", D2OBJ + ["-sph_objects", "tank,column,rock", "-rock_shape", "mesh", "-rock_kind", "wall", "-rock_file", M("tet.stl")], r"object rock: -rock_shape mesh has no 2D form \(-sph_dim 2\)"),
+    ("a 2D mesh off the plane", D2OBJ + ["-sph_objects", "tank,column,rock", "-rock_shape", "mesh", "-rock_kind", "wall", "-rock_file", M("tet.stl"), "-rock_scale", "0.02", "-rock_translate", "0.25,0.001,0.05"], r"object rock: mesh file .*tet.stl does not cross the plane y = 0 \(its box spans y in \[0.001, 0.021\]\): in 2D an object is its section there"),
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
 ]
 

@@ -12,6 +12,9 @@
 //           under the rectangle the bed of a flat bathymetry at its height (the same sites, its
 //           offsets to 1e-12 m), all below (above) it, the count within A dp / dp^3 of the
 //           layer's volume with its rounded rim, A t + P pi t^2 / 4 + 2 pi t^3 / 3;
+//   section 2D (-sph_dim 2): the section y = 0 of a box across the plane makes the 2D box's
+//           particles, its perimeter and area, offsets to 1e-12 m (solid with ties, container);
+//           an icosphere's, the circle's count within P dp / dp^2;
 //   model   a model of Debian's assimp-testmodels (a Blender OBJ) filled with fluid: N dp^3
 //           within A dp of its enclosed volume, the same particles on every rank count; its
 //           PLY cubes (ASCII, binary) make the particles of the box object of their faces;
@@ -193,6 +196,52 @@ static PetscErrorCode TestSheet(MPI_Comm comm)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// 2D: the section y = 0 of a box across the plane is a rectangle, of an icosphere centred in it
+// nearly a circle.
+static PetscErrorCode TestSection(MPI_Comm comm)
+{
+  const double      dp = 0.01, a = 0.2017, c = 0.1511, A = a * c, P = 2 * (a + c);
+  const std::string D2 = "-sph_dim 2 -sph_dp 0.01 -sph_objects s ", rect = "-s_shape box -s_box 0.003,0.001,0.2047,0.1521";
+  const std::string mesh = "-s_shape mesh -s_scale 1e-4 -s_file " + dir + "/mesh_box2d.stl";
+  Geometry          gb, gm;
+  ParticleMap       pb, pm;
+
+  PetscFunctionBeginUser;
+  PetscCall(BuildCase(comm, D2 + "-s_kind fluid " + rect, &gb, pb));
+  PetscCall(BuildCase(comm, D2 + "-s_kind fluid " + mesh, &gm, pm));
+  const MeshInfo *m = MeshGetInfo(gm.obj[0].sh.mesh);
+  PetscCall(PetscPrintf(comm, "2D section of a box: %" PetscInt64_FMT " segments, perimeter %.17g m (%.17g), area %.17g m^2 (%.17g), N = %" PetscInt64_FMT " (box object %" PetscInt64_FMT "), |N dp^2 - A| = %.3g <= P dp = %.3g\n", m->segments, m->area, P, m->volume, A, gm.count, gb.count, std::fabs(gm.count * dp * dp - m->volume), P * dp));
+  PetscCall(Check(comm, std::fabs(m->area - P) <= 1e-12 * P && std::fabs(m->volume - A) <= 1e-12 * A && std::fabs(gm.count * dp * dp - m->volume) <= P * dp, "the rectangle's perimeter and area; N dp^2 within P dp of the area"));
+  PetscCall(Check(comm, !pm.empty() && pm == pb, "the same particles, ids and positions as the 2D box object"));
+  PetscCall(GeometryDestroy(&gb));
+  PetscCall(GeometryDestroy(&gm));
+  // Offsets of a solid wall on the lattice planes (ties) and of a container, against the box's.
+  const std::string F = "-sph_objects s,f -f_shape box -f_kind fluid ", tie = "-s_shape box -s_box 0,0,0.2,0.16", tiem = "-s_shape mesh -s_scale 1e-4 -s_file " + dir + "/mesh_ties2d.stl";
+  const std::string pairs[2][2] = {{F + "-f_box 0.3,0,0.4,0.1 " + tie, F + "-f_box 0.3,0,0.4,0.1 " + tiem}, {F + "-f_box 0.05,0.05,0.1,0.1 -s_hollow true -s_lid true " + tie, F + "-f_box 0.05,0.05,0.1,0.1 -s_hollow true " + tiem}};
+  for (int hollow = 0; hollow < 2; hollow++) {
+    PetscCall(BuildCase(comm, "-sph_dim 2 -sph_dp 0.01 -s_kind wall " + pairs[hollow][0], &gb, pb));
+    PetscCall(BuildCase(comm, "-sph_dim 2 -sph_dp 0.01 -s_kind wall " + pairs[hollow][1], &gm, pm));
+    PetscInt64   ties;
+    const double worst = OffsetDifference(&gb, &gm, pb, 0, &ties, gb.obj[0].sh.box);
+    PetscCall(PetscPrintf(comm, "2D %s: max |offset(mesh) - offset(box)| = %.3g m over the box's %" PetscInt64_FMT " wall sites (%" PetscInt64_FMT " equally near two faces)\n", hollow ? "container" : "solid wall on the lattice planes", worst, gb.obj[0].count, ties));
+    PetscCall(Check(comm, worst <= 1e-12 && (hollow || ties > 0), "mDBC offsets equal the 2D box's to 1e-12 m"));
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  { // the icosphere's section against the circle of its radius (a 2D cylinder)
+    const double R = 0.087;
+    PetscCall(BuildCase(comm, "-sph_dim 2 -sph_dp 0.01 -sph_objects s -s_kind fluid -s_shape cylinder -s_center 0.1,0.1 -s_radius 0.087", &gb, pb));
+    PetscCall(BuildCase(comm, "-sph_dim 2 -sph_dp 0.01 -sph_objects s -s_kind fluid -s_shape mesh -s_file " + dir + "/mesh_sphere.stl -s_translate 0,-0.1,0", &gm, pm));
+    const MeshInfo *ms = MeshGetInfo(gm.obj[0].sh.mesh);
+    const double    Nc = (double)gb.count, Nm = (double)gm.count, Pc = 2 * PETSC_PI * R;
+    PetscCall(PetscPrintf(comm, "2D section of the icosphere: %" PetscInt64_FMT " segments, area %.6g m^2 (circle %.6g), N = %.0f (circle %.0f): |N - N_circle| dp^2 = %.3g, |N dp^2 - A| = %.3g, <= P dp = %.3g\n", ms->segments, ms->volume, PETSC_PI * R * R, Nm, Nc, std::fabs(Nm - Nc) * dp * dp, std::fabs(Nm * dp * dp - ms->volume), Pc * dp));
+    PetscCall(Check(comm, std::fabs(Nm - Nc) * dp * dp <= Pc * dp && std::fabs(Nm * dp * dp - ms->volume) <= ms->area * dp, "count within P dp / dp^2 of the circle's and of the section's area"));
+    PetscCall(GeometryDestroy(&gb));
+    PetscCall(GeometryDestroy(&gm));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode TestModel(MPI_Comm comm)
 {
   // Blender's cylinder with a cap, 2 m tall: 256 triangles, at dp = 0.08 m.
@@ -259,7 +308,7 @@ static PetscErrorCode TestSpeed(MPI_Comm comm)
 
 static PetscErrorCode RunTest(void)
 {
-  const char *const cases[] = {"box", "sphere", "model", "speed", "sheet"};
+  const char *const cases[] = {"box", "sphere", "model", "speed", "sheet", "section"};
   char              test[32] = "box", buf[PETSC_MAX_PATH_LEN] = ".";
   PetscInt          which;
   PetscBool         found;
@@ -272,7 +321,7 @@ static PetscErrorCode RunTest(void)
   std::snprintf(buf, sizeof(buf), "%s", models.c_str());
   PetscCall(PetscOptionsGetString(NULL, NULL, "-test_models", buf, sizeof(buf), NULL));
   models = buf;
-  PetscCall(PetscEListFind(5, cases, test, &which, &found));
+  PetscCall(PetscEListFind(6, cases, test, &which, &found));
   const MPI_Comm comm = PETSC_COMM_WORLD;
   PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "unknown -test_case %s", test);
   if (which == 0) PetscCall(TestBox(comm));
@@ -280,6 +329,7 @@ static PetscErrorCode RunTest(void)
   if (which == 2) PetscCall(TestModel(comm));
   if (which == 3) PetscCall(TestSpeed(comm));
   if (which == 4) PetscCall(TestSheet(comm));
+  if (which == 5) PetscCall(TestSection(comm));
   PetscCall(PetscPrintf(comm, "%s\n", failed ? "FAIL" : "all checks passed"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

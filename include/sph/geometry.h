@@ -29,7 +29,8 @@
 //              or back: the sites within -NAME_layers dp of the surface on that side (front:
 //              where the normals point, by the right-hand rule of each triangle's vertices),
 //              for open surfaces such as terrain; the file's triangles must agree in
-//              orientation. 3D only.
+//              orientation. In 2D the file stays 3D (-NAME_translate x,y,z) and the object is
+//              its section with the plane y = 0: distances and nearest points in the plane.
 // -NAME_kind fluid|wall (a bathymetry is a wall); a wall with -NAME_motion (motion.h) is a
 // moving wall, KIND_MOVING, and with -NAME_motion floating a floating body (floating.h). Solid shapes are filled. A wall with -NAME_hollow true is a
 // container: its wall is -NAME_layers (default 3) lattice layers outside the given surface

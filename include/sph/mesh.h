@@ -23,8 +23,9 @@ typedef struct {
   PetscBool  closed;         // no such edges, and a manifold surface: it has an inside
   PetscBool  oriented;       // the file's triangles agree in orientation (kept as they are)
   PetscReal  bbox[6];        // xmin,ymin,zmin,xmax,ymax,zmax after the transform [m]
-  PetscReal  area;           // [m^2]
-  PetscReal  volume;         // enclosed volume (closed meshes; else 0) [m^3]
+  PetscReal  area;           // [m^2] (2D: the section's perimeter [m])
+  PetscReal  volume;         // enclosed volume (closed meshes; else 0) [m^3] (2D: the section's area [m^2])
+  PetscInt64 segments;       // 2D: the section's segments (else 0)
 } MeshInfo;
 
 // Reads file on rank 0, transforms it and builds the tree on every rank. Errors (the same on
@@ -32,7 +33,10 @@ typedef struct {
 // Vertices that are equal after reading are one vertex, so a closed STL is closed here. A
 // closed mesh is turned to face outwards; an open one keeps the file's orientation if its
 // triangles agree.
-PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, MeshSurface **mesh);
+// In 2D (dim 2) the object is the section with the plane y = 0 (an error if there is none):
+// distances, nearest points and sides are those of the section's segments, in the plane, and
+// the info's area and volume are the section's perimeter and area.
+PetscErrorCode MeshRead(MPI_Comm comm, const char name[], const char file[], const MeshTransform *tf, PetscInt dim, MeshSurface **mesh);
 PetscErrorCode MeshDestroy(MeshSurface **mesh);
 const MeshInfo *MeshGetInfo(const MeshSurface *mesh);
 // Whether p lies inside the closed mesh or within distance tol of its surface.
