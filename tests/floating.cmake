@@ -17,7 +17,7 @@ sph_validation_check(floating_spin_check "floating_spin;floating_spin_half" ${SP
 
 # A box moving and turning in a 2D tank across the borders of the ranks: run on 3 ranks and
 # restarted on 2, the straight 1-rank run's state and body_box.csv, bitwise; run on 2 and
-# restarted on 3, the straight 3-rank run's.
+# restarted on 3, the straight 3-rank run's; on 4 ranks throughout, the 1-rank run's.
 set(FLOATING_RESTART -sph_dim 2 -sph_dp 0.01 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true
   -tank_box 0,0,0.6,0.4 -box_shape box -box_kind wall -box_box 0.15,0.2,0.27,0.3 -box_motion floating -box_density 600
   -box_initial_velocity 0.5,-0.2 -box_initial_omega 2 -water_shape box -water_kind fluid -water_box 0,0,0.6,0.25
@@ -74,3 +74,6 @@ sph_validation_check(floating_released_draft floating_released ${SPH_FLOATING} d
 add_test(NAME floating_restart_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --np-straight 3 --dir floating_restart_np2_to_np3
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${FLOATING_RESTART})
 set_tests_properties(floating_restart_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)
+add_test(NAME floating_restart_np4 COMMAND ${RESTART} equal --np 4 --np-restart 4 --np-straight 1 --dir floating_restart_np4
+  -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${FLOATING_RESTART})
+set_tests_properties(floating_restart_np4 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 4)
