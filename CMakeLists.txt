@@ -7,6 +7,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+# Before find_package(CGAL): CGAL's config declares BUILD_TESTING off by default.
+include(CTest)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
@@ -53,7 +55,6 @@ endif()
 add_executable(sph src/main.cpp)
 target_link_libraries(sph PRIVATE sphcore)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

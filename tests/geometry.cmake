@@ -71,7 +71,7 @@ endforeach()
 # (particles, ids, positions, velocities, densities and the column's force), at dp = 0.02 m, the
 # water moved against the column so that its wall particles and their ghost nodes take part.
 set(OBSTACLE_CASE ${PROJECT_SOURCE_DIR}/cases/dam_break_obstacle.opts)
-add_test(NAME geometry_mesh_obstacle_bitwise COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py same --np 2 --steps 40 --dir mesh_obstacle
+add_test(NAME geometry_mesh_obstacle_bitwise COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py same --np 2 --steps 50 --dir mesh_obstacle
   "--replace=${OBSTACLE_CASE}=${PROJECT_SOURCE_DIR}/cases/dam_break_mesh.opts -obstacle_file ${PROJECT_SOURCE_DIR}/cases/obstacle_mm.stl"
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> -options_file ${OBSTACLE_CASE} -sph_dp 0.02 -water_box 0.5,0.2,0,0.88,0.4,0.3
   -sph_output_interval 0.004 -sph_probe_interval 0.001 -obstacle_force true -sph_monitor 0 ${SPH_OPTS})
