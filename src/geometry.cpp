@@ -17,18 +17,32 @@ static const char *const Sides[]       = {"none", "front", "back", NULL}; // mes
 // The embedded default: Martin & Moyce's n^2 = 2 column (a = 2.25 in) in a narrow 3D tank.
 static const PetscReal default_a = 0.05715;
 
-// Calls visit(p, idx, owner, held) for every lattice site some object fills, in k, j, i
-// order: held has bit g set when object g fills it; owner is the first wall (in -sph_objects
-// order) that does, else the first fluid object.
+// This rank's share of the lattice's rows k (idx[2]): each rank enumerates its block alone.
+static PetscErrorCode SiteRows(MPI_Comm comm, const Geometry *geo, PetscInt *k0, PetscInt *k1)
+{
+  PetscMPIInt size, rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  const PetscInt64 n = geo->hi[2] - geo->lo[2] + 1;
+  *k0                = geo->lo[2] + (PetscInt)(n * rank / size);
+  *k1                = geo->lo[2] + (PetscInt)(n * (rank + 1) / size) - 1;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Calls visit(p, idx, owner, held) for every lattice site of rows k0..k1 some object fills, in
+// k, j, i order: held has bit g set when object g fills it; owner is the first wall (in
+// -sph_objects order) that does, else the first fluid object.
 template <class Visit>
-static void ForEachSite(const Geometry *geo, Visit visit)
+static void ForEachSite(const Geometry *geo, PetscInt k0, PetscInt k1, Visit visit)
 {
   PetscInt order[GEOMETRY_MAX_OBJECTS], n = 0;
   for (PetscInt pass = 0; pass < 2; pass++)
     for (PetscInt g = 0; g < geo->nobj; g++)
       if ((geo->obj[g].kind == KIND_FLUID) == (pass == 1)) order[n++] = g;
   PetscInt idx[3];
-  for (idx[2] = geo->lo[2]; idx[2] <= geo->hi[2]; idx[2]++)
+  for (idx[2] = k0; idx[2] <= k1; idx[2]++)
     for (idx[1] = geo->lo[1]; idx[1] <= geo->hi[1]; idx[1]++)
       for (idx[0] = geo->lo[0]; idx[0] <= geo->hi[0]; idx[0]++) {
         PetscReal p[3];
@@ -45,52 +59,6 @@ static void ForEachSite(const Geometry *geo, Visit visit)
         }
         if (owner >= 0) visit(p, idx, owner, held);
       }
-}
-
-// The options of a bathymetry bed (prefix "NAME_"), within the object's options block.
-static PetscErrorCode BedOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, PetscBool req, Bathymetry *b, PetscBool *region_set)
-{
-  const MPI_Comm comm    = PetscOptionsObject->comm;
-  const char    *prefix  = PetscOptionsObject->prefix;
-  PetscInt       profile = b->profile;
-
-  PetscFunctionBeginUser;
-  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-profile", "Bed profile z = f(x,y): flat, slope, step or file (required)", BathymetryProfiles, PROFILE_FILE + 1, &profile, req));
-  b->profile = (BathymetryProfile)profile;
-  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-region", "Bed region xmin,ymin,xmax,ymax [m] (required; profile file: default the file's grid)", dim, SPACE_HBOX, b->region, (PetscBool)(req && b->profile != PROFILE_FILE), PETSC_FALSE, region_set));
-  if (b->profile == PROFILE_FILE) {
-    PetscBool set;
-    PetscCall(PetscOptionsString("-file", "Bed heights: a line 'nx ny x0 y0 dx dy', then ny rows of nx heights [m]; '#' comments (required)", NULL, "", b->file, sizeof(b->file), &set));
-    PetscCheck(set, comm, SPH_ERR_INPUT, "object %s: -%sfile is required with -%sprofile file", name, prefix, prefix);
-  } else PetscCall(ObjectOptionsReal(PetscOptionsObject, "-z0", "Bed height [m] (slope: before the beach, step: before the step; default 0)", &b->z0, PETSC_FALSE, OBJECT_REAL_ANY));
-  if (b->profile == PROFILE_SLOPE) {
-    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-slope_start", "x where the beach begins to rise along +x [m] (default 0)", &b->slope_start, PETSC_FALSE, OBJECT_REAL_ANY));
-    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-slope_angle", "Beach angle to the horizontal [degrees] (required)", &b->slope_angle, req, OBJECT_REAL_ANY));
-    PetscCheck(std::fabs(b->slope_angle) < 90, comm, SPH_ERR_INPUT, "object %s: -%sslope_angle %g must lie in (-90, 90) degrees", name, prefix, (double)b->slope_angle);
-  }
-  if (b->profile == PROFILE_STEP) {
-    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-step_x", "x of the step: the bed is z0 + step_height from there on [m] (required)", &b->step_x, req, OBJECT_REAL_ANY));
-    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-step_height", "Height of the step [m] (required)", &b->step_height, req, OBJECT_REAL_ANY));
-  }
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-// A bed's file read and its region checked against it (the file's grid by default).
-static PetscErrorCode BedSetUp(MPI_Comm comm, const char name[], PetscInt dim, PetscReal dp, PetscBool region_set, Bathymetry *b)
-{
-  char prefix[OBJECT_NAME_LEN + 1];
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", name));
-  if (b->profile == PROFILE_FILE) {
-    PetscCall(BathymetryRead(comm, name, dim, b));
-    const PetscReal W = SPACE_HALF_WIDTH, tol = SHAPE_SITE_TOL * dp; // in 2D the one row holds across y
-    const PetscReal grid[4] = {b->x0, dim == 2 ? -W : b->y0, b->x0 + (b->nx - 1) * b->dx, dim == 2 ? W : b->y0 + (b->ny - 1) * b->dy};
-    if (!region_set) PetscCall(PetscArraycpy(b->region, grid, 4));
-    PetscCheck(b->region[0] >= grid[0] - tol && b->region[1] >= grid[1] - tol && b->region[2] <= grid[2] + tol && b->region[3] <= grid[3] + tol, comm, SPH_ERR_INPUT, "object %s: -%sregion [%g, %g] x [%g, %g] exceeds the grid of bathymetry file %s, [%g, %g] x [%g, %g]", name, prefix, (double)b->region[0], (double)b->region[2], (double)b->region[1], (double)b->region[3], b->file, (double)grid[0], (double)grid[2], (double)grid[1], (double)grid[3]);
-  }
-  for (PetscInt d = 0; d < 2; d++) PetscCheck(b->region[d + 2] > b->region[d], comm, SPH_ERR_INPUT, "object %s: -%sregion is empty along %c: [%g, %g]", name, prefix, (char)('x' + d), (double)b->region[d], (double)b->region[d + 2]);
-  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 // The options of a mesh read from a CAD file (prefix "NAME_"), within the object's options block.
@@ -220,7 +188,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
     PetscCall(ObjectOptionsReal(PetscOptionsObject, "-radius", "Radius [m] (required; hollow: the inner radius)", &o->sh.radius, req, OBJECT_REAL_POSITIVE));
     break;
   case SHAPE_BATHYMETRY:
-    PetscCall(BedOptions(PetscOptionsObject, o->name, geo->dim, req, &o->sh.bed, &region_set));
+    PetscCall(BathymetryOptions(PetscOptionsObject, o->name, geo->dim, req, &o->sh.bed, &region_set));
     break;
   case SHAPE_MESH:
     PetscCall(MeshOptions(PetscOptionsObject, o->name, &o->sh, &tf));
@@ -240,7 +208,7 @@ static PetscErrorCode ObjectSetFromOptions(MPI_Comm comm, Geometry *geo, Geometr
       PetscCall(FloatingSetFromOptions(comm, o->name, geo->dim, &o->body));
     } else if (o->motion.type != MOTION_NONE) o->kind = KIND_MOVING;
   }
-  if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BedSetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
+  if (o->sh.type == SHAPE_BATHYMETRY) PetscCall(BathymetrySetUp(comm, o->name, geo->dim, geo->dp, region_set, &o->sh.bed));
   if (o->sh.type == SHAPE_MESH) PetscCall(MeshSetUp(comm, geo->dim, o, &tf, &o->sh));
   ShapeExtent(&o->sh, geo->dp, o->extent);
   for (PetscInt d = 0; d < 3; d++) GeometrySiteRange(geo, d, o->extent[d], o->extent[d + 3], &o->lo[d], &o->hi[d]);
@@ -271,24 +239,34 @@ static void DefaultObjects(Geometry *geo)
 // boxes of its particles, of all and of the fluid ones.
 static PetscErrorCode GeometryCount(MPI_Comm comm, Geometry *geo)
 {
-  PetscInt64 held[GEOMETRY_MAX_OBJECTS] = {0};
-  PetscInt   ilo[GEOMETRY_MAX_OBJECTS][3], ihi[GEOMETRY_MAX_OBJECTS][3];
+  const PetscInt n = geo->nobj;
+  PetscInt64     count[GEOMETRY_MAX_OBJECTS] = {0}, held[GEOMETRY_MAX_OBJECTS] = {0}, carved[GEOMETRY_MAX_OBJECTS] = {0};
+  PetscInt       ilo[GEOMETRY_MAX_OBJECTS][3], ihi[GEOMETRY_MAX_OBJECTS][3], k0, k1;
 
   PetscFunctionBeginUser;
-  ForEachSite(geo, [&](const PetscReal *, const PetscInt idx[3], PetscInt owner, unsigned mask) {
-    GeometryObject *o = &geo->obj[owner];
+  for (PetscInt g = 0; g < n; g++)
+    for (PetscInt d = 0; d < 3; d++) ilo[g][d] = PETSC_MAX_INT, ihi[g][d] = PETSC_MIN_INT;
+  PetscCall(SiteRows(comm, geo, &k0, &k1));
+  ForEachSite(geo, k0, k1, [&](const PetscReal *, const PetscInt idx[3], PetscInt owner, unsigned mask) {
     for (PetscInt d = 0; d < 3; d++) {
-      ilo[owner][d] = o->count ? PetscMin(ilo[owner][d], idx[d]) : idx[d];
-      ihi[owner][d] = o->count ? PetscMax(ihi[owner][d], idx[d]) : idx[d];
+      ilo[owner][d] = PetscMin(ilo[owner][d], idx[d]);
+      ihi[owner][d] = PetscMax(ihi[owner][d], idx[d]);
     }
-    o->count++;
-    geo->count++;
-    for (PetscInt g = 0; g < geo->nobj; g++)
+    count[owner]++;
+    for (PetscInt g = 0; g < n; g++)
       if (mask >> g & 1) {
         held[g]++;
-        if (g != owner && geo->obj[g].kind == KIND_FLUID && geo->obj[owner].kind != KIND_FLUID) geo->obj[g].carved++;
+        if (g != owner && geo->obj[g].kind == KIND_FLUID && geo->obj[owner].kind != KIND_FLUID) carved[g]++;
       }
   });
+  for (PetscInt64 *c : {count, held, carved}) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, c, (PetscMPIInt)n, MPIU_INT64, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, ilo, (PetscMPIInt)(3 * n), MPIU_INT, MPI_MIN, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, ihi, (PetscMPIInt)(3 * n), MPIU_INT, MPI_MAX, comm));
+  for (PetscInt g = 0; g < n; g++) {
+    geo->obj[g].count  = count[g];
+    geo->obj[g].carved = carved[g];
+    geo->count += count[g];
+  }
   for (PetscInt g = 0; g < geo->nobj; g++) {
     GeometryObject *o = &geo->obj[g];
     PetscCheck(held[g] > 0, comm, SPH_ERR_INPUT, "object %s holds no lattice site: it is thinner than dp = %g m or lies between the sites", o->name, (double)geo->dp);
@@ -450,12 +428,18 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  // Every rank enumerates every site (so global ids do not depend on the rank count) and keeps
-  // those in its own cells.
-  ForEachSite(geo, [&](const PetscReal x[3], const PetscInt *, PetscInt owner, unsigned) {
-    if (DomainInside(dom, x) && DomainOwner(dom, x) == rank) mine.push_back({{x[0], x[1], x[2]}, owner, gid});
+  // Each rank makes the sites of its block of rows; their ids count the sites before them, so
+  // they do not depend on the rank count. The first rebuild sends each particle to its cell's rank.
+  PetscInt k0, k1;
+  PetscCall(SiteRows(comm, geo, &k0, &k1));
+  ForEachSite(geo, k0, k1, [&](const PetscReal x[3], const PetscInt *, PetscInt owner, unsigned) {
+    if (DomainInside(dom, x)) mine.push_back({{x[0], x[1], x[2]}, owner, gid});
     gid++;
   });
+  PetscInt64 first = 0;
+  PetscCallMPI(MPI_Exscan(&gid, &first, 1, MPIU_INT64, MPI_SUM, comm));
+  if (!rank) first = 0; // MPI_Exscan leaves rank 0's undefined
+  for (Site &s : mine) s.gid += first;
 
   ParticleFields pf;
   PetscCall(DMSwarmSetLocalSizes(sw, (PetscInt)mine.size(), 1024));

@@ -212,7 +212,7 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
     PetscCheck(!inside, comm, SPH_ERR_INPUT, "inlet %s: %" PetscInt_FMT " particles of the case's objects lie in its box, where its buffer goes", io->inlet[k].name, inside);
   }
   PetscCall(ParticlesRestoreFields(sw, &f));
-  // Every rank enumerates every site, as GeometryCreateParticles does, so ids do not depend on the ranks.
+  // Every rank enumerates every buffer site (few), so ids do not depend on the ranks.
   for (PetscInt k = 0; k < io->ninlet; k++) {
     const Inlet *in = &io->inlet[k];
     PetscInt     lo[3], hi[3];

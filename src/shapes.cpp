@@ -1,6 +1,7 @@
 // The shapes of geometry objects (shapes.h).
 #include "sph/shapes.h"
 #include "sph/errors.h"
+#include "sph/object_options.h"
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -349,3 +350,48 @@ PetscErrorCode ShapeDescribe(const Shape *o, char buf[], size_t len)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// The options of a bathymetry bed (prefix "NAME_"), within the object's options block.
+PetscErrorCode BathymetryOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, PetscBool req, Bathymetry *b, PetscBool *region_set)
+{
+  const MPI_Comm comm    = PetscOptionsObject->comm;
+  const char    *prefix  = PetscOptionsObject->prefix;
+  PetscInt       profile = b->profile;
+
+  PetscFunctionBeginUser;
+  PetscCall(ObjectOptionsChoice(PetscOptionsObject, "-profile", "Bed profile z = f(x,y): flat, slope, step or file (required)", BathymetryProfiles, PROFILE_FILE + 1, &profile, req));
+  b->profile = (BathymetryProfile)profile;
+  PetscCall(ObjectOptionsVector(PetscOptionsObject, "-region", "Bed region xmin,ymin,xmax,ymax [m] (required; profile file: default the file's grid)", dim, SPACE_HBOX, b->region, (PetscBool)(req && b->profile != PROFILE_FILE), PETSC_FALSE, region_set));
+  if (b->profile == PROFILE_FILE) {
+    PetscBool set;
+    PetscCall(PetscOptionsString("-file", "Bed heights: a line 'nx ny x0 y0 dx dy', then ny rows of nx heights [m]; '#' comments (required)", NULL, "", b->file, sizeof(b->file), &set));
+    PetscCheck(set, comm, SPH_ERR_INPUT, "object %s: -%sfile is required with -%sprofile file", name, prefix, prefix);
+  } else PetscCall(ObjectOptionsReal(PetscOptionsObject, "-z0", "Bed height [m] (slope: before the beach, step: before the step; default 0)", &b->z0, PETSC_FALSE, OBJECT_REAL_ANY));
+  if (b->profile == PROFILE_SLOPE) {
+    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-slope_start", "x where the beach begins to rise along +x [m] (default 0)", &b->slope_start, PETSC_FALSE, OBJECT_REAL_ANY));
+    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-slope_angle", "Beach angle to the horizontal [degrees] (required)", &b->slope_angle, req, OBJECT_REAL_ANY));
+    PetscCheck(std::fabs(b->slope_angle) < 90, comm, SPH_ERR_INPUT, "object %s: -%sslope_angle %g must lie in (-90, 90) degrees", name, prefix, (double)b->slope_angle);
+  }
+  if (b->profile == PROFILE_STEP) {
+    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-step_x", "x of the step: the bed is z0 + step_height from there on [m] (required)", &b->step_x, req, OBJECT_REAL_ANY));
+    PetscCall(ObjectOptionsReal(PetscOptionsObject, "-step_height", "Height of the step [m] (required)", &b->step_height, req, OBJECT_REAL_ANY));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// A bed's file read and its region checked against it (the file's grid by default).
+PetscErrorCode BathymetrySetUp(MPI_Comm comm, const char name[], PetscInt dim, PetscReal dp, PetscBool region_set, Bathymetry *b)
+{
+  char prefix[OBJECT_NAME_LEN + 1];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(prefix, sizeof(prefix), "%s_", name));
+  if (b->profile == PROFILE_FILE) {
+    PetscCall(BathymetryRead(comm, name, dim, b));
+    const PetscReal W = SPACE_HALF_WIDTH, tol = SHAPE_SITE_TOL * dp; // in 2D the one row holds across y
+    const PetscReal grid[4] = {b->x0, dim == 2 ? -W : b->y0, b->x0 + (b->nx - 1) * b->dx, dim == 2 ? W : b->y0 + (b->ny - 1) * b->dy};
+    if (!region_set) PetscCall(PetscArraycpy(b->region, grid, 4));
+    PetscCheck(b->region[0] >= grid[0] - tol && b->region[1] >= grid[1] - tol && b->region[2] <= grid[2] + tol && b->region[3] <= grid[3] + tol, comm, SPH_ERR_INPUT, "object %s: -%sregion [%g, %g] x [%g, %g] exceeds the grid of bathymetry file %s, [%g, %g] x [%g, %g]", name, prefix, (double)b->region[0], (double)b->region[2], (double)b->region[1], (double)b->region[3], b->file, (double)grid[0], (double)grid[2], (double)grid[1], (double)grid[3]);
+  }
+  for (PetscInt d = 0; d < 2; d++) PetscCheck(b->region[d + 2] > b->region[d], comm, SPH_ERR_INPUT, "object %s: -%sregion is empty along %c: [%g, %g]", name, prefix, (char)('x' + d), (double)b->region[d], (double)b->region[d + 2]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -91,15 +91,16 @@ static inline void GeometrySiteRange(const Geometry *geo, PetscInt d, PetscReal 
   else ShapeSiteRange(geo->origin[d], geo->dp, lo, hi, i0, i1);
 }
 
-// Reads the objects, checks them and counts their particles (every rank enumerates the
-// lattice), so errors come before any particle is made.
+// Reads the objects, checks them and counts their particles (each rank enumerates a block of
+// the lattice's rows; the counts are summed), so errors come before any particle is made.
 PetscErrorCode GeometrySetFromOptions(MPI_Comm comm, PetscInt dim, Geometry *geo);
 // Every object's particles must lie inside the domain [lo, hi]: an error names the object.
 PetscErrorCode GeometryCheckDomain(MPI_Comm comm, const Geometry *geo, const PetscReal lo[3], const PetscReal hi[3]);
 PetscErrorCode GeometryView(const Geometry *geo, PetscViewer viewer);
-// Creates on each rank the particles its cells own. Each lattice site (k, j, i order) goes to
-// the first wall object that holds it, else to the first fluid object; global ids count the
-// sites in that order, so they do not depend on the rank count. Density is hydrostatic.
+// Creates the particles: each rank those of its block of lattice rows (the first migration
+// takes them to their cells' ranks). Each lattice site (k, j, i order) goes to the first wall
+// object that holds it, else to the first fluid object; global ids count the sites in that
+// order, so they do not depend on the rank count. Density is hydrostatic.
 PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, const Domain *dom, DM sw);
 PetscErrorCode GeometryDestroy(Geometry *geo);
 // The vector from wall site x of object `group` to its mirror image across the object's

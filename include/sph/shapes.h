@@ -56,6 +56,11 @@ static inline void ShapeSiteRange(PetscReal origin, PetscReal dp, PetscReal lo, 
 // Reads bed->file on rank 0 into bed (format in geometry.h); every rank gets the grid or the
 // same error, which names the object.
 PetscErrorCode BathymetryRead(MPI_Comm comm, const char name[], PetscInt dim, Bathymetry *bed);
+// The bed's options (prefix "NAME_"), within the object's options block (req: they are
+// required); *region_set: -NAME_region was given.
+PetscErrorCode BathymetryOptions(PetscOptionItems *PetscOptionsObject, const char name[], PetscInt dim, PetscBool req, Bathymetry *b, PetscBool *region_set);
+// A file bed read (BathymetryRead) and its region checked against it (the file's grid by default).
+PetscErrorCode BathymetrySetUp(MPI_Comm comm, const char name[], PetscInt dim, PetscReal dp, PetscBool region_set, Bathymetry *b);
 PetscReal      BathymetryHeight(const Bathymetry *b, PetscReal x, PetscReal y);
 // Whether the shape fills the lattice site at p (spacing dp).
 bool ShapeHolds(const Shape *s, PetscReal dp, const PetscReal p[3]);
