@@ -99,6 +99,7 @@ static PetscErrorCode MeshSetUp(MPI_Comm comm, PetscInt dim, const GeometryObjec
   const MeshInfo *m = MeshGetInfo(sh->mesh);
   PetscCheck(!sh->side || m->oriented, comm, SPH_ERR_INPUT, "object %s: mesh file %s: its triangles' orientations disagree, so -%s_side has no front or back", o->name, sh->file, o->name);
   PetscCheck(m->closed || sh->side, comm, SPH_ERR_INPUT, "object %s: mesh file %s is not closed: %" PetscInt64_FMT " boundary edges (of one triangle), %" PetscInt64_FMT " edges of more than two triangles; a %s needs the inside of a closed surface", o->name, sh->file, m->boundary_edges, m->nonmanifold, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall (or -NAME_side front|back for a wall on one side)");
+  PetscCheck(!m->self_intersecting || sh->side, comm, SPH_ERR_INPUT, "object %s: mesh file %s intersects itself (some of its triangles cross others): a %s needs the inside of a surface that does not", o->name, sh->file, o->kind == KIND_FLUID ? "fluid object" : sh->hollow ? "hollow wall" : "solid wall");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

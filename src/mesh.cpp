@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <array>
@@ -137,6 +138,7 @@ static void Build(const std::vector<double> &xyz, const std::vector<PetscInt> &t
     PMP::reverse_face_orientations(m->tm);
     m->info.volume = -m->info.volume;
   }
+  m->info.self_intersecting = PMP::does_self_intersect(m->tm) ? PETSC_TRUE : PETSC_FALSE;
   m->info.area      = PMP::area(m->tm);
   m->info.triangles = (PetscInt64)m->tm.number_of_faces();
   m->tree.insert(faces(m->tm).first, faces(m->tm).second, m->tm);

@@ -20,11 +20,12 @@ D2 = ["-sph_dim", "2", "-column_box", "0,0,0.2,0.06"]
 D2OBJ = D2 + ["-tank_shape", "box", "-tank_kind", "wall", "-tank_hollow", "true", "-tank_box", "0,0,0.3429,0.142875", "-column_shape", "box", "-column_kind", "fluid"]
 
 # Mesh objects (-NAME_shape mesh): a closed tetrahedron, a lone triangle, an STL without
-# facets, a file of no mesh format; a rock of 2 cm in the small case's tank.
+# facets, two overlapping tetrahedra, a file of no mesh format; a rock of 2 cm in the small case's tank.
 MESH_DIR = os.path.abspath("bad_input_meshes")
 os.makedirs(MESH_DIR, exist_ok=True)
 TET = [((0, 0, 0), (0, 1, 0), (1, 0, 0)), ((0, 0, 0), (1, 0, 0), (0, 0, 1)), ((0, 0, 0), (0, 0, 1), (0, 1, 0)), ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
-for name, tris in (("tet.stl", TET), ("triangle.stl", TET[:1]), ("empty.stl", [])):
+TWO = TET + [tuple(tuple(c + 0.2 for c in p) for p in t) for t in TET]  # two tetrahedra that overlap
+for name, tris in (("tet.stl", TET), ("triangle.stl", TET[:1]), ("empty.stl", []), ("two.stl", TWO)):
     with open(os.path.join(MESH_DIR, name), "w") as f:
         f.write("solid t\n" + "".join("facet normal 0 0 0\nouter loop\n" + "".join("vertex %g %g %g\n" % p for p in t) + "endloop\nendfacet\n" for t in tris) + "endsolid t\n")
 with open(os.path.join(MESH_DIR, "notes.dat"), "w") as f:
@@ -96,6 +97,7 @@ TABLE = [
     ("mesh file missing", ROCK + ["-rock_file", M("none.stl")], r"object rock: cannot read mesh file .*none.stl: No such file or directory"),
     ("mesh of no known format", ROCK + ["-rock_file", M("notes.dat")], r"object rock: mesh file .*notes.dat: unknown format or unreadable \(assimp: No suitable reader"),
     ("mesh without triangles", ROCK + ["-rock_file", M("empty.stl")], r"object rock: mesh file .*empty.stl has no triangles"),
+    ("self-intersecting mesh as fluid", ROCK + ["-rock_file", M("two.stl"), "-rock_kind", "fluid"], r"object rock: mesh file .*two.stl intersects itself"),
     ("open mesh as fluid", ROCK + ["-rock_file", M("triangle.stl"), "-rock_kind", "fluid"], r"object rock: mesh file .*triangle.stl is not closed: 3 boundary edges .*a fluid object needs"),
     ("mesh scale of 2 values", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_scale", "1,2"], r"object rock: -rock_scale takes one factor or three \(x,y,z\), got 2 values"),
     ("mesh rotation of 3 values", ROCK + ["-rock_file", M("tet.stl"), "-rock_rotate", "0,0,1"], r"object rock: -rock_rotate takes an axis and an angle in degrees, ax,ay,az,angle \(4 values\), got 3 values"),

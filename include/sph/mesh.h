@@ -22,6 +22,7 @@ typedef struct {
   PetscInt64 nonmanifold;    // edges of more than two triangles
   PetscBool  closed;         // no such edges, and a manifold surface: it has an inside
   PetscBool  oriented;       // the file's triangles agree in orientation (kept as they are)
+  PetscBool  self_intersecting; // some of its triangles cross others (CGAL): no well-defined inside
   PetscReal  bbox[6];        // xmin,ymin,zmin,xmax,ymax,zmax after the transform [m]
   PetscReal  area;           // [m^2] (2D: the section's perimeter [m])
   PetscReal  volume;         // enclosed volume (closed meshes; else 0) [m^3] (2D: the section's area [m^2])
