@@ -172,3 +172,13 @@ static inline PetscErrorCode CheckShapeCases(MPI_Comm comm, const std::vector<Sh
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+// The tests' main: PETSc around run, exit status 1 if a check failed (2 on an error).
+static inline int GeometryTestMain(int argc, char **argv, PetscErrorCode (*run)(void))
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  const int status = ErrorsExitStatus(run());
+  if (status > 1) return status;
+  PetscCall(PetscFinalize());
+  return status ? status : (failed ? 1 : 0);
+}

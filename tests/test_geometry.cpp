@@ -431,9 +431,5 @@ static PetscErrorCode RunTest(void)
 
 int main(int argc, char **argv)
 {
-  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
-  const int status = ErrorsExitStatus(RunTest());
-  if (status > 1) return status;
-  PetscCall(PetscFinalize());
-  return status ? status : (failed ? 1 : 0);
+  return GeometryTestMain(argc, argv, RunTest);
 }
