@@ -127,6 +127,26 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
 }
 
 // Global ids are 0..count-1, each once.
+// Rank independence: the particles all of comm made from opts, ids included, equal those
+// rank 0 makes alone.
+static PetscErrorCode CheckAsOneRank(MPI_Comm comm, const std::string &opts, const ParticleMap &all)
+{
+  PetscMPIInt rank;
+  bool        same = true;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    Geometry    g1;
+    ParticleMap serial;
+    PetscCall(BuildCase(PETSC_COMM_SELF, opts, &g1, serial));
+    same = serial == all;
+    PetscCall(GeometryDestroy(&g1));
+  }
+  PetscCall(Check(comm, same, "particles and ids equal those made on one rank"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static bool IdsComplete(const Geometry *geo, const ParticleMap &all)
 {
   return (PetscInt64)all.size() == geo->count && !all.empty() && all.begin()->first == 0 && all.rbegin()->first == geo->count - 1;

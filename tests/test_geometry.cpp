@@ -114,13 +114,11 @@ static PetscErrorCode TestOverlap(MPI_Comm comm)
                            "-drop_shape sphere -drop_kind fluid -drop_center 0.3,0.1,0.16 -drop_radius 0.04 "
                            "-paddle_shape box -paddle_kind wall -paddle_box 0.36,0,0.1,0.38,0.2,0.25 -paddle_motion velocity -paddle_velocity -0.1,0,0.02";
   Geometry          geo;
-  ParticleMap       all, serial;
+  ParticleMap       all;
   Physics           ph;
-  PetscMPIInt       rank;
   const PetscReal   dp = 0.01;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(BuildCase(comm, opts, &geo, all, &ph));
   PetscCall(GeometryView(&geo, PETSC_VIEWER_STDOUT_(comm)));
   std::vector<const Particle *> fluid, wall;
@@ -146,15 +144,7 @@ static PetscErrorCode TestOverlap(MPI_Comm comm)
   }
   PetscCall(Check(comm, state && geo.obj[5].motion.type == MOTION_VELOCITY && geo.obj[5].kind == KIND_MOVING, "x0 = x; the paddle is a moving wall starting at its law's velocity, the rest at rest"));
   PetscCall(Check(comm, rho_err < 1e-12 * ph.rho0, "the water's density is hydrostatic under its top"));
-  // Rank independence: the same particles, ids included, made on rank 0 alone.
-  bool same = true;
-  if (rank == 0) {
-    Geometry g1;
-    PetscCall(BuildCase(PETSC_COMM_SELF, opts, &g1, serial));
-    same = serial == all;
-    PetscCall(GeometryDestroy(&g1));
-  }
-  PetscCall(Check(comm, same, "particles and ids equal those made on one rank"));
+  PetscCall(CheckAsOneRank(comm, opts, all));
   PetscCall(GeometryDestroy(&geo));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -248,11 +248,9 @@ static PetscErrorCode TestModel(MPI_Comm comm)
   const std::string opts = "-sph_dp 0.08 -sph_objects m -m_shape mesh -m_kind fluid -m_file " + models + "/OBJ/empty_mat.obj -m_translate 0,0,1";
   const double      dp   = 0.08;
   Geometry          geo;
-  ParticleMap       all, serial;
-  PetscMPIInt       rank;
+  ParticleMap       all;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(BuildCase(comm, opts, &geo, all));
   PetscCall(GeometryView(&geo, PETSC_VIEWER_STDOUT_(comm)));
   const MeshInfo *m = MeshGetInfo(geo.obj[0].sh.mesh);
@@ -260,14 +258,7 @@ static PetscErrorCode TestModel(MPI_Comm comm)
   PetscCall(PetscPrintf(comm, "model: N dp^3 = %.6g, enclosed volume %.6g m^3, |N dp^3 - V| = %.3g <= A dp = %.3g\n", N * dp * dp * dp, m->volume, std::fabs(N * dp * dp * dp - m->volume), m->area * dp));
   PetscCall(Check(comm, std::fabs(N * dp * dp * dp - m->volume) <= m->area * dp, "N dp^3 within A dp of the enclosed volume"));
   PetscCall(Check(comm, IdsComplete(&geo, all), "global ids 0..N-1 once each"));
-  bool same = true;
-  if (rank == 0) {
-    Geometry g1;
-    PetscCall(BuildCase(PETSC_COMM_SELF, opts, &g1, serial));
-    same = serial == all;
-    PetscCall(GeometryDestroy(&g1));
-  }
-  PetscCall(Check(comm, same, "particles and ids equal those made on one rank"));
+  PetscCall(CheckAsOneRank(comm, opts, all));
   PetscCall(GeometryDestroy(&geo));
   for (const char *ply : {"cube.ply", "cube_binary.ply"}) { // PLY, ASCII and binary: the unit cube in quads
     Geometry    gb;
