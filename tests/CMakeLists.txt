@@ -1,8 +1,9 @@
 # Unit and parallel tests. MPI tests run through mpiexec with --oversubscribe (more ranks than
 # cores) and, as CI runs as root, with Open MPI's permission to do so. One OpenMP thread per
 # process unless a test asks for more (and says so in PROCESSORS), so that ctest -j runs tests
-# side by side without oversubscribing the cores.
-set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMP_NUM_THREADS=1")
+# side by side without oversubscribing the cores; and no binding of ranks to cores, which would
+# put the first rank of every test on core 0.
+set(SPH_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMPI_MCA_hwloc_base_binding_policy=none;OMP_NUM_THREADS=1")
 set(SPH_OPTS -skip_petscrc)
 # Debian's python3 has numpy, h5py and matplotlib; a pyenv python3 first in PATH may not.
 find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
