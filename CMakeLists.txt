@@ -24,7 +24,7 @@ find_package(CGAL REQUIRED)
 add_library(sphcore STATIC
   src/errors.cpp src/log.cpp src/space.cpp src/kernel.cpp src/physics.cpp src/state.cpp src/object_options.cpp src/rigid.cpp src/motion.cpp src/floating.cpp
   src/shapes.cpp src/geometry.cpp src/domain.cpp src/neighbours.cpp src/halo.cpp src/boundary.cpp src/bodyforce.cpp
-  src/csv.cpp src/gather.cpp src/probes.cpp src/loads.cpp src/bodies.cpp src/inout.cpp src/inout_events.cpp src/output.cpp src/checkpoint.cpp src/monitor.cpp src/verlet.cpp
+  src/csv.cpp src/gather.cpp src/probes.cpp src/loads.cpp src/bodies.cpp src/inout.cpp src/inout_events.cpp src/output.cpp src/checkpoint.cpp src/monitor.cpp src/verlet.cpp src/rk2.cpp
   src/rhs.cpp src/sim.cpp src/run.cpp)
 target_include_directories(sphcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sphcore PUBLIC PkgConfig::PETSC MPI::MPI_CXX)

@@ -2,6 +2,7 @@
 #include "sph/sim.h"
 #include "sph/errors.h"
 #include "sph/log.h"
+#include "sph/rk2.h"
 #include <cmath>
 #include <cstdlib>
 #ifdef _OPENMP
@@ -39,20 +40,23 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
   TSAdapt   adapt;
   PetscReal theta        = 0.5;
   PetscInt  verlet_steps = SPH_VERLET_STEPS;
+  char      rk_type[64]  = "theta";
+  PetscBool has_rk;
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(sim->comm, NULL, "Time integration options", NULL);
-  PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the two-stage Runge-Kutta -ts_type rk -ts_rk_type theta: 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
+  PetscCall(PetscOptionsString("-ts_rk_type", "Runge-Kutta scheme of -ts_type rk (PETSc's TSRK): theta, the scheme of -ts_type sphrk2 in six state vectors; 2a, PETSc's Heun; 4, classical RK4; ...", "TSRKSetType", rk_type, rk_type, sizeof(rk_type), &has_rk));
+  PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the two-stage Runge-Kutta (-ts_type sphrk2, or rk with -ts_rk_type theta): 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
   PetscCall(PetscOptionsInt("-sph_verlet_steps", "Verlet scheme (-ts_type sphverlet): a first-order step every this many steps", NULL, verlet_steps, &verlet_steps, NULL));
   PetscOptionsEnd();
   PetscCheck(verlet_steps >= 1, sim->comm, SPH_ERR_INPUT, "-sph_verlet_steps %" PetscInt_FMT " must be at least 1", verlet_steps);
   PetscCall(RegisterThetaRK(sim->comm, theta));
   PetscCall(TSRegisterSPHVerlet());
+  PetscCall(TSRegisterSPHRK2());
   PetscCall(TSCreate(sim->comm, &sim->ts));
   PetscCall(TSSetProblemType(sim->ts, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(sim->ts, NULL, RHSFunction, sim));
-  PetscCall(TSSetType(sim->ts, TSRK));
-  PetscCall(TSRKSetType(sim->ts, "theta"));
+  PetscCall(TSSetType(sim->ts, TSSPHRK2));
   PetscCall(TSSetMaxTime(sim->ts, 0.175)); // the default dam break to T = t sqrt(2g/a) = 3.2
   PetscCall(TSSetMaxSteps(sim->ts, PETSC_MAX_INT));
   // sph chooses each step (CFL or -sph_dt) and stops exactly at -ts_max_time itself.
@@ -61,14 +65,14 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(sim->ts));
   PetscCall(TSSPHVerletSetSteps(sim->ts, verlet_steps));
+  PetscCall(TSSPHRK2SetTheta(sim->ts, theta));
   // A case file's RK options stay in force when the scheme is switched on the command line
   // (-ts_type sphverlet): say they are not used, rather than stopping on them as unknown.
-  PetscBool is_rk, has_rk;
-  char      rk_type[64];
+  PetscBool is_rk;
   TSType    type;
   PetscCall(TSGetType(sim->ts, &type));
   PetscCall(PetscObjectTypeCompare((PetscObject)sim->ts, TSRK, &is_rk));
-  PetscCall(PetscOptionsGetString(NULL, NULL, "-ts_rk_type", rk_type, sizeof(rk_type), &has_rk));
+  if (is_rk) PetscCall(TSRKSetType(sim->ts, rk_type));
   if (!is_rk && has_rk) PetscCall(PetscPrintf(sim->comm, "note: -ts_rk_type %s is not used by -ts_type %s\n", rk_type, type));
   PetscCall(TSSetSolution(sim->ts, sim->st.U));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -94,17 +94,20 @@ sph_freefall_test(freefall_euler 1 -ts_type euler -test_order 1)
 sph_freefall_test(freefall_rk2a 2 -ts_type rk -ts_rk_type 2a -test_exact)
 sph_freefall_test(freefall_heun_theta 1 -ts_type rk -ts_rk_type theta -sph_rk_theta 0.5 -test_exact)
 sph_freefall_test(freefall_midpoint_theta 2 -ts_type rk -ts_rk_type theta -sph_rk_theta 1 -test_exact)
+# The same scheme in three state vectors, the default (-ts_type sphrk2).
+sph_freefall_test(freefall_heun 1 -test_exact)
+sph_freefall_test(freefall_midpoint 3 -ts_type sphrk2 -sph_rk_theta 1 -test_exact)
 # The Verlet scheme (one RHS evaluation per step) is exact for constant acceleration; on a
 # linear central gravity it is second order, and first order with a first-order step at every step.
 sph_freefall_test(freefall_verlet 2 -ts_type sphverlet -test_exact)
 set(HARMONIC -sph_central_gravity 4 -sph_central_point 0.02,0.02,0.12 -sph_central_rmin 1)
 sph_freefall_test(freefall_harmonic_verlet 1 ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1000000 -test_order 2)
 sph_freefall_test(freefall_harmonic_verlet_steps1 1 ${HARMONIC} -ts_type sphverlet -sph_verlet_steps 1 -test_order 1)
-sph_freefall_test(freefall_harmonic_heun_theta 1 ${HARMONIC} -ts_type rk -ts_rk_type theta -test_order 2)
+sph_freefall_test(freefall_harmonic_heun 1 ${HARMONIC} -test_order 2)
 # A damping zone along -z whose full rate covers the cube: a linear drag, first and second order.
 set(DAMPING -sph_damping_zone 0,0,0.2,0,0,0.15 -sph_damping_rate 20)
 sph_freefall_test(freefall_damping_euler 1 ${DAMPING} -ts_type euler -test_order 1)
-sph_freefall_test(freefall_damping_heun_theta 3 ${DAMPING} -ts_type rk -ts_rk_type theta -test_order 2)
+sph_freefall_test(freefall_damping_heun 3 ${DAMPING} -test_order 2)
 
 # A particle leaving the domain is reported, then removed or (-sph_outside error) stops the run.
 set(FALLOUT -sph_objects cube -cube_shape box -cube_kind fluid -cube_box 0,0,0.02,0.03,0.03,0.05 -sph_dp 0.005 -sph_domain -0.02,-0.02,0,0.05,0.05,0.1

@@ -1,0 +1,17 @@
+#pragma once
+// The two-stage Runge-Kutta scheme of docs/model.md [15] as a PETSc TS type, -ts_type sphrk2
+// (the default): with theta = -sph_rk_theta,
+//
+//   V* = V + dt/(2 theta) F(V),   V' = V + dt ((1 - theta) F(V) + theta F(V*))
+//
+// held in three state vectors (the solution, V* and one RHS) where TS RK holds six: V takes its
+// first-stage share (1 - theta) dt F(V) as soon as V* is formed, so the RHS vector is free for
+// F(V*). The scheme is that of -ts_type rk -ts_rk_type theta, to round-off.
+#include <petscts.h>
+#include "sph/compat.h"
+
+#define TSSPHRK2 "sphrk2"
+
+PetscErrorCode TSRegisterSPHRK2(void);
+// theta in [1/2, 1]: 1/2 Heun's method, 1 the midpoint method.
+PetscErrorCode TSSPHRK2SetTheta(TS ts, PetscReal theta);
