@@ -7,11 +7,11 @@
 const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELDS(SPH_FIELD_INFO)};
 #undef SPH_FIELD_INFO
 
-// The widest field's record [bytes]: the sort's work holds one per particle.
-#define SPH_FIELD_BYTES(member, name, bs, ctype, ptype, flags) bs * sizeof(ctype),
-static constexpr size_t field_bytes[] = {SPH_PARTICLE_FIELDS(SPH_FIELD_BYTES) sizeof(PetscInt)};
-#undef SPH_FIELD_BYTES
-static constexpr size_t record_bytes = *std::max_element(field_bytes, field_bytes + sizeof(field_bytes) / sizeof(field_bytes[0]));
+// The sort permutes the fields one component at a time through its keys, which are no longer
+// needed then: every component must fit in a key.
+#define SPH_FIELD_FITS(member, name, bs, ctype, ptype, flags) static_assert(sizeof(ctype) <= sizeof(PetscInt64), "a component of field " name " is wider than a sort key");
+SPH_PARTICLE_FIELDS(SPH_FIELD_FITS)
+#undef SPH_FIELD_FITS
 
 PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw)
 {
@@ -72,7 +72,7 @@ static PetscErrorCode StateFree(State *st)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree6(st->gid, st->kind, st->group, st->m, st->x0, st->xref));
-  PetscCall(PetscFree3(st->perm, st->keys, st->work));
+  PetscCall(PetscFree2(st->perm, st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -95,18 +95,20 @@ PetscErrorCode StateReserve(State *st)
   const PetscInt cap = st->cap;
   PetscCall(StateFree(st));
   PetscCall(PetscMalloc6(cap, &st->gid, cap, &st->kind, cap, &st->group, cap, &st->m, 3 * cap, &st->x0, 3 * cap, &st->xref));
-  PetscCall(PetscMalloc3(cap, &st->perm, cap, &st->keys, record_bytes * cap, &st->work));
+  PetscCall(PetscMalloc2(cap, &st->perm, cap, &st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// a[i] = a_old[perm[i]] for an array of n records of bs items of type T, through work.
+// a[i] = a_old[perm[i]] for an array of n records of bs items of type T, one component at a
+// time through work (n items of T).
 template <class T>
 static void PermuteArray(T *a, PetscInt n, PetscInt bs, const PetscInt perm[], void *work)
 {
   T *w = (T *)work;
-  for (PetscInt i = 0; i < n; i++)
-    for (PetscInt c = 0; c < bs; c++) w[i * bs + c] = a[perm[i] * bs + c];
-  std::memcpy(a, w, sizeof(T) * n * bs);
+  for (PetscInt c = 0; c < bs; c++) {
+    for (PetscInt i = 0; i < n; i++) w[i] = a[perm[i] * bs + c];
+    for (PetscInt i = 0; i < n; i++) a[i * bs + c] = w[i];
+  }
 }
 
 PetscErrorCode StateSort(State *st)
@@ -118,10 +120,10 @@ PetscErrorCode StateSort(State *st)
   for (PetscInt i = 0; i < f.n; i++) st->perm[i] = i;
   const PetscInt64 *key = st->keys, *gid = f.gid;
   std::sort(st->perm, st->perm + f.n, [&](PetscInt a, PetscInt b) { return key[a] != key[b] ? key[a] < key[b] : gid[a] < gid[b]; });
-#define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) PermuteArray(f.member, f.n, bs, st->perm, st->work);
+#define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) PermuteArray(f.member, f.n, bs, st->perm, st->keys);
   SPH_PARTICLE_FIELDS(SPH_FIELD_PERMUTE)
 #undef SPH_FIELD_PERMUTE
-  PermuteArray(f.rank, f.n, 1, st->perm, st->work);
+  PermuteArray(f.rank, f.n, 1, st->perm, st->keys); // the keys are spent from here on
   PetscCall(ParticlesRestoreFields(st->sw, &f));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -96,9 +96,8 @@ typedef struct {
   PetscReal  *m;
   PetscReal  *x0;   // position at t = 0, 3 each (prescribed motion)
   PetscReal  *xref; // position at the last rebuild, 3 each (displacement since; periodic images)
-  PetscInt   *perm; // sort work: permutation, keys, and one record of the widest field each
+  PetscInt   *perm; // sort work: the permutation and the keys (then the fields' buffer)
   PetscInt64 *keys;
-  char       *work;
 } State;
 
 PetscErrorCode StateCreate(MPI_Comm comm, State *st);
@@ -106,7 +105,7 @@ PetscErrorCode StateDestroy(State *st);
 // Room in the arrays below for the swarm's local size (after a migration).
 PetscErrorCode StateReserve(State *st);
 // Reorders the swarm's particles by st->keys (filled by the caller for each local particle),
-// ties by global id.
+// ties by global id; the keys are overwritten.
 PetscErrorCode StateSort(State *st);
 // Swarm -> owned arrays and U, which is remade (collectively) when some rank's count changed:
 // *resized then says so.
