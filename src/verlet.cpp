@@ -3,9 +3,23 @@
 #include "sph/verlet.h"
 #include <petscviewerhdf5.h>
 
+enum { VERLET_HISTORY = STATE_DOF - STATE_V }; // v and rho: what the history keeps of a particle's state
+
+// The history vector for the solution's particles.
+static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
+{
+  PetscInt n;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetLocalSize(ts->vec_sol, &n));
+  PetscCheck(n % STATE_DOF == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the local size %" PetscInt_FMT " is not a multiple of %d (x, v, rho per particle)", n, STATE_DOF);
+  PetscCall(VecCreateMPI(PetscObjectComm((PetscObject)ts), VERLET_HISTORY * (n / STATE_DOF), PETSC_DETERMINE, prev));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 typedef struct {
   Vec       F;       // the RHS at the current state
-  Vec       prev;    // v and rho of the previous step (entries 3..6 of each particle's block)
+  Vec       prev;    // v and rho of the previous step, VERLET_HISTORY per particle
   PetscBool valid;   // prev holds the previous step
   PetscReal dt_prev; // the previous step's dt
   PetscInt  nsteps;  // a first-order step every nsteps steps
@@ -33,12 +47,14 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
   PetscCall(VecGetArrayRead(vl->F, &f));
   PetscCall(VecGetArray(vl->prev, &p));
 #pragma omp parallel for schedule(static)
-  for (PetscInt b = 0; b < n; b += STATE_DOF) {
+  for (PetscInt i = 0; i < n / STATE_DOF; i++) {
+    const PetscInt b = STATE_DOF * i;
     for (PetscInt d = 0; d < 3; d++) u[b + STATE_X + d] += dt * (f[b + STATE_X + d] + 0.5 * dt * f[b + STATE_V + d]);
-    for (PetscInt d = STATE_V; d < STATE_DOF; d++) {
-      const PetscReal now = u[b + d];
-      u[b + d]            = (first ? now : p[b + d]) + span * f[b + d];
-      p[b + d]            = now;
+    for (PetscInt d = 0; d < VERLET_HISTORY; d++) {
+      PetscReal      *h   = &p[VERLET_HISTORY * i + d];
+      const PetscReal now = u[b + STATE_V + d];
+      u[b + STATE_V + d]  = (first ? now : *h) + span * f[b + STATE_V + d];
+      *h                  = now;
     }
   }
   PetscCall(VecRestoreArray(vl->prev, &p));
@@ -54,14 +70,11 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
 static PetscErrorCode TSSetUp_SPHVerlet(TS ts)
 {
   TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
-  PetscInt      n;
 
   PetscFunctionBeginUser;
   PetscCall(TSCheckImplicitTerm(ts));
-  PetscCall(VecGetLocalSize(ts->vec_sol, &n));
-  PetscCheck(n % STATE_DOF == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the local size %" PetscInt_FMT " is not a multiple of %d (x, v, rho per particle)", n, STATE_DOF);
   PetscCall(VecDuplicate(ts->vec_sol, &vl->F));
-  if (!vl->prev) PetscCall(VecDuplicate(ts->vec_sol, &vl->prev)); // TSSPHVerletGetHistory may have made it
+  if (!vl->prev) PetscCall(HistoryCreate(ts, &vl->prev)); // TSSPHVerletGetHistory may have made it
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -89,7 +102,7 @@ static PetscErrorCode TSSPHVerletGetHistory_SPHVerlet(TS ts, Vec *prev, PetscBoo
   TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
 
   PetscFunctionBeginUser;
-  if (!vl->prev) PetscCall(VecDuplicate(ts->vec_sol, &vl->prev));
+  if (!vl->prev) PetscCall(HistoryCreate(ts, &vl->prev));
   *prev    = vl->prev;
   *valid   = vl->valid;
   *dt_prev = vl->dt_prev;
@@ -191,7 +204,7 @@ PetscErrorCode VerletHistoryToSwarm(TS ts, DM sw, VerletHistory *h)
   PetscCall(VecGetArrayRead(prev, &p));
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++)
-    for (PetscInt d = 0; d < 4; d++) f.prev[4 * i + d] = p[STATE_DOF * i + STATE_V + d];
+    for (PetscInt d = 0; d < VERLET_HISTORY; d++) f.prev[VERLET_HISTORY * i + d] = p[VERLET_HISTORY * i + d];
   PetscCall(ParticlesRestoreFields(sw, &f));
   PetscCall(VecRestoreArrayRead(prev, &p));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -211,7 +224,7 @@ PetscErrorCode VerletHistoryFromSwarm(TS ts, DM sw, const VerletHistory *h)
     PetscCall(VecGetArray(prev, &p));
     PetscCall(ParticlesGetFields(sw, &f));
     for (PetscInt i = 0; i < f.n; i++)
-      for (PetscInt d = 0; d < 4; d++) p[STATE_DOF * i + STATE_V + d] = f.prev[4 * i + d];
+      for (PetscInt d = 0; d < VERLET_HISTORY; d++) p[VERLET_HISTORY * i + d] = f.prev[VERLET_HISTORY * i + d];
     PetscCall(ParticlesRestoreFields(sw, &f));
     PetscCall(VecRestoreArray(prev, &p));
   }

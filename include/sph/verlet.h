@@ -19,7 +19,7 @@
 PetscErrorCode TSRegisterSPHVerlet(void);
 // A first-order step every n steps (n >= 1; 1: symplectic-Euler-like steps only).
 PetscErrorCode TSSPHVerletSetSteps(TS ts, PetscInt n);
-// The previous step's state, in the solution's layout (only v and rho are used), made at the
+// The previous step's v and rho, 4 per particle in the solution's order, made at the
 // solution's size if there is none; *valid: it holds the previous step; *dt_prev: that step's
 // dt. *prev is left NULL when ts is not of type sphverlet.
 PetscErrorCode TSSPHVerletGetHistory(TS ts, Vec *prev, PetscBool *valid, PetscReal *dt_prev);
