@@ -45,7 +45,7 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(sim->comm, NULL, "Time integration options", NULL);
-  PetscCall(PetscOptionsString("-ts_rk_type", "Runge-Kutta scheme of -ts_type rk (PETSc's TSRK): theta, the scheme of -ts_type sphrk2 in six state vectors; 2a, PETSc's Heun; 4, classical RK4; ...", "TSRKSetType", rk_type, rk_type, sizeof(rk_type), &has_rk));
+  PetscCall(PetscOptionsString("-ts_rk_type", "Runge-Kutta scheme of -ts_type rk (PETSc's TSRK): theta, the scheme of -ts_type sphrk2 in five state vectors; 2a, PETSc's Heun; 4, classical RK4; ...", "TSRKSetType", rk_type, rk_type, sizeof(rk_type), &has_rk));
   PetscCall(PetscOptionsReal("-sph_rk_theta", "theta of the two-stage Runge-Kutta (-ts_type sphrk2, or rk with -ts_rk_type theta): 0.5 Heun, 1 midpoint", NULL, theta, &theta, NULL));
   PetscCall(PetscOptionsInt("-sph_verlet_steps", "Verlet scheme (-ts_type sphverlet): a first-order step every this many steps", NULL, verlet_steps, &verlet_steps, NULL));
   PetscOptionsEnd();

@@ -4,7 +4,7 @@
 //
 //   V* = V + dt/(2 theta) F(V),   V' = V + dt ((1 - theta) F(V) + theta F(V*))
 //
-// held in three state vectors (the solution, V* and one RHS) where TS RK holds six: V takes its
+// held in three state vectors (the solution, V* and one RHS) where TS RK holds five: V takes its
 // first-stage share (1 - theta) dt F(V) as soon as V* is formed, so the RHS vector is free for
 // F(V*). The scheme is that of -ts_type rk -ts_rk_type theta, to round-off.
 #include <petscts.h>
