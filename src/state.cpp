@@ -1,7 +1,6 @@
 // The particle state (state.h): the swarm's fields from one list, and the owned particles' arrays.
 #include "sph/state.h"
 #include <algorithm>
-#include <cstring>
 
 #define SPH_FIELD_INFO(member, name, bs, ctype, ptype, flags) {name, bs, ptype, flags},
 const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELDS(SPH_FIELD_INFO)};
