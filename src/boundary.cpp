@@ -183,7 +183,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
     const PetscReal *off0 = &bnd->offset[3 * i];
     PetscReal        off[3];
     if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
-    BoundaryOffsetAt(laws->law[own_group[i]], &own_x0[3 * i], off0, t, off);
+    BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
     NeighbourIndex *nb;
     PetscReal      *dx, *dy, *dz, *r2, rb;
     NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);

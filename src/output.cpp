@@ -95,8 +95,11 @@ static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer, 
     PetscInt                 bs;
     PetscDataType            type;
     void                    *data;
+    PetscBool                used;
 
     if (!(fi->flags & where)) continue;
+    PetscCall(ParticlesHasField(sw, k, &used));
+    if (!used) continue;
     PetscCall(DMSwarmGetField(sw, fi->name, &bs, &type, &data));
     PetscCheck(bs == fi->bs, PETSC_COMM_SELF, PETSC_ERR_PLIB, "field %s has block size %" PetscInt_FMT ", output expects %" PetscInt_FMT, fi->name, bs, fi->bs);
     switch (type) {
@@ -295,10 +298,13 @@ static PetscErrorCode ReadFields(DM sw, PetscViewer viewer)
     PetscInt                 bs, nv;
     PetscDataType            type;
     void                    *data;
-    PetscBool                has = PETSC_TRUE;
+    PetscBool                has = PETSC_TRUE, used;
 
     if (!(fi->flags & FIELD_CHECKPOINT)) continue;
-    if (fi->flags & FIELD_OPTIONAL) PetscCall(PetscViewerHDF5HasDataset(viewer, fi->name, &has));
+    PetscCall(ParticlesHasField(sw, k, &used));
+    if (!used) continue; // this run does without it
+    if (fi->flags & (FIELD_OPTIONAL | FIELD_FOR_ALL)) PetscCall(PetscViewerHDF5HasDataset(viewer, fi->name, &has));
+    PetscCheck(has || (fi->flags & FIELD_OPTIONAL), comm, SPH_ERR_INPUT, "the checkpoint has no dataset %s: it was written by a run without moving, floating or inflow particles, and this case has some", fi->name);
     if (!has) { // zeros (BoundaryCheck stops an mdbc run without ghost nodes)
       PetscCall(DMSwarmGetField(sw, fi->name, &bs, &type, &data));
       PetscCall(PetscMemzero(data, n * fi->bs * sizeof(PetscReal)));

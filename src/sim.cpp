@@ -74,7 +74,6 @@ static PetscErrorCode SimSetUpTS(Sim *sim)
   PetscCall(PetscObjectTypeCompare((PetscObject)sim->ts, TSRK, &is_rk));
   if (is_rk) PetscCall(TSRKSetType(sim->ts, rk_type));
   if (!is_rk && has_rk) PetscCall(PetscPrintf(sim->comm, "note: -ts_rk_type %s is not used by -ts_type %s\n", rk_type, type));
-  PetscCall(TSSetSolution(sim->ts, sim->st.U));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -215,6 +214,20 @@ PetscErrorCode SimCheckpoint(Sim *sim, PetscInt step, PetscReal t, PetscReal dt)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// The optional particle fields this run needs (state.h).
+static PetscErrorCode SimFieldUses(const Sim *sim, int *uses)
+{
+  PetscBool verlet;
+
+  PetscFunctionBeginUser;
+  *uses = sim->bnd.type == BOUNDARY_MDBC ? FIELD_FOR_MDBC : 0;
+  for (PetscInt g = 0; g < sim->laws.n; g++)
+    if (sim->laws.law[g]->type != MOTION_NONE) *uses |= FIELD_FOR_MOTION;
+  PetscCall(PetscObjectTypeCompare((PetscObject)sim->ts, TSSPHVERLET, &verlet));
+  if (verlet) *uses |= FIELD_FOR_VERLET;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
   PetscFunctionBeginUser;
@@ -224,7 +237,12 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   for (PetscInt g = 0; g < sim->geo.nobj; g++) sim->laws.law[sim->laws.n++] = &sim->geo.obj[g].motion;
   for (PetscInt k = 0; k < sim->io.ninlet; k++) sim->laws.law[sim->laws.n++] = &sim->io.inlet[k].motion;
   sim->restarted = (PetscBool)(sim->ck.restart[0] != 0);
-  PetscCall(StateCreate(comm, &sim->st));
+  // The TS first, without a solution until the first rebuild makes it: its scheme decides
+  // which particle fields exist.
+  int uses;
+  PetscCall(SimSetUpTS(sim));
+  PetscCall(SimFieldUses(sim, &uses));
+  PetscCall(StateCreate(comm, uses, &sim->st));
   if (sim->restarted) PetscCall(SimReadCheckpoint(sim));
   else {
     PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->st.sw));
@@ -239,7 +257,6 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   PetscCall(CellListCreate(&sim->dom, sim->cl_layers, sim->cell_split, &sim->cl));
   PetscCall(RhsSetUp(&sim->rhs, &sim->ph, &sim->bf, &sim->io, &sim->dom, &sim->laws, &sim->bnd, &sim->bodies));
   PetscCall(SimRebuild(sim, sim->restart.step, sim->restart.time));
-  PetscCall(SimSetUpTS(sim));
   if (sim->restarted) { // the TS takes up the run where the checkpoint left it
     PetscCall(TSSetTime(sim->ts, sim->restart.time));
     PetscCall(TSSetStepNumber(sim->ts, sim->restart.step));

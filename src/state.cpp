@@ -1,6 +1,7 @@
 // The particle state (state.h): the swarm's fields from one list, and the owned particles' arrays.
 #include "sph/state.h"
 #include <algorithm>
+#include <cstdint>
 
 #define SPH_FIELD_INFO(member, name, bs, ctype, ptype, flags) {name, bs, ptype, flags},
 const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELDS(SPH_FIELD_INFO)};
@@ -12,8 +13,18 @@ const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELD
 SPH_PARTICLE_FIELDS(SPH_FIELD_FITS)
 #undef SPH_FIELD_FITS
 
-PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw)
+static const char USES_KEY[] = "sph_field_uses";
+
+static bool FieldUsed(PetscInt k, int uses)
 {
+  const int need = ParticleFieldList[k].flags & FIELD_FOR_ALL;
+  return !need || (need & uses);
+}
+
+PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw)
+{
+  PetscContainer c;
+
   PetscFunctionBeginUser;
   PetscCall(DMCreate(comm, sw));
   PetscCall(DMSetType(*sw, DMSWARM));
@@ -22,17 +33,58 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw)
   // BASIC, not PIC: migration is driven by the rank field that DomainMigrate computes.
   PetscCall(DMSwarmSetType(*sw, DMSWARM_BASIC));
   PetscCall(DMSwarmInitializeFieldRegister(*sw));
-  for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, ParticleFieldList[k].bs, ParticleFieldList[k].type));
+  for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++)
+    if (FieldUsed(k, uses)) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, ParticleFieldList[k].bs, ParticleFieldList[k].type));
   PetscCall(DMSwarmFinalizeFieldRegister(*sw));
   PetscCall(DMSwarmSetLocalSizes(*sw, 0, 1024));
+  // The swarm remembers which fields it has: the mask itself is the container's pointer.
+  PetscCall(PetscContainerCreate(comm, &c));
+  PetscCall(PetscContainerSetPointer(c, (void *)(intptr_t)uses));
+  PetscCall(PetscObjectCompose((PetscObject)*sw, USES_KEY, (PetscObject)c));
+  PetscCall(PetscContainerDestroy(&c));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscErrorCode ParticlesUses(DM sw, int *uses)
+{
+  PetscContainer c;
+  void          *p;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectQuery((PetscObject)sw, USES_KEY, (PetscObject *)&c));
+  PetscCheck(c, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "the swarm was not made by ParticlesCreate");
+  PetscCall(PetscContainerGetPointer(c, &p));
+  *uses = (int)(intptr_t)p;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode ParticlesHasField(DM sw, PetscInt k, PetscBool *has)
+{
+  int uses = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesUses(sw, &uses));
+  *has = (PetscBool)FieldUsed(k, uses);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The field's index in ParticleFieldList, from its member's name.
+enum {
+#define SPH_FIELD_INDEX(member, name, bs, ctype, ptype, flags) FIELD_INDEX_##member,
+  SPH_PARTICLE_FIELDS(SPH_FIELD_INDEX)
+#undef SPH_FIELD_INDEX
+};
+
 PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f)
 {
+  int uses = 0;
+
   PetscFunctionBeginUser;
+  PetscCall(ParticlesUses(sw, &uses));
   PetscCall(DMSwarmGetLocalSize(sw, &f->n));
-#define SPH_FIELD_GET(member, name, bs, ctype, ptype, flags) PetscCall(DMSwarmGetField(sw, name, NULL, NULL, (void **)&f->member));
+#define SPH_FIELD_GET(member, name, bs, ctype, ptype, flags) \
+  f->member = NULL; \
+  if (FieldUsed(FIELD_INDEX_##member, uses)) PetscCall(DMSwarmGetField(sw, name, NULL, NULL, (void **)&f->member));
   SPH_PARTICLE_FIELDS(SPH_FIELD_GET)
 #undef SPH_FIELD_GET
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
@@ -42,7 +94,8 @@ PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f)
 PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f)
 {
   PetscFunctionBeginUser;
-#define SPH_FIELD_RESTORE(member, name, bs, ctype, ptype, flags) PetscCall(DMSwarmRestoreField(sw, name, NULL, NULL, (void **)&f->member));
+#define SPH_FIELD_RESTORE(member, name, bs, ctype, ptype, flags) \
+  if (f->member) PetscCall(DMSwarmRestoreField(sw, name, NULL, NULL, (void **)&f->member));
   SPH_PARTICLE_FIELDS(SPH_FIELD_RESTORE)
 #undef SPH_FIELD_RESTORE
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
@@ -52,25 +105,28 @@ PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f)
 void ParticlesZero(ParticleFields *f, PetscInt i)
 {
 #define SPH_FIELD_ZERO(member, name, bs, ctype, ptype, flags) \
-  for (PetscInt c = 0; c < bs; c++) f->member[bs * i + c] = 0;
+  if (f->member) \
+    for (PetscInt c = 0; c < bs; c++) f->member[bs * i + c] = 0;
   SPH_PARTICLE_FIELDS(SPH_FIELD_ZERO)
 #undef SPH_FIELD_ZERO
   f->rank[i] = 0;
 }
 
-PetscErrorCode StateCreate(MPI_Comm comm, State *st)
+PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(st, sizeof(*st)));
-  st->comm = comm;
-  PetscCall(ParticlesCreate(comm, &st->sw));
+  st->comm   = comm;
+  st->motion = (PetscBool)((uses & FIELD_FOR_MOTION) != 0);
+  PetscCall(ParticlesCreate(comm, uses, &st->sw));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 static PetscErrorCode StateFree(State *st)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree6(st->gid, st->kind, st->group, st->m, st->x0, st->xref));
+  PetscCall(PetscFree5(st->gid, st->kind, st->group, st->m, st->xref));
+  PetscCall(PetscFree(st->x0));
   PetscCall(PetscFree2(st->perm, st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -93,7 +149,8 @@ PetscErrorCode StateReserve(State *st)
   if (!StateGrow(n, &st->cap)) PetscFunctionReturn(PETSC_SUCCESS);
   const PetscInt cap = st->cap;
   PetscCall(StateFree(st));
-  PetscCall(PetscMalloc6(cap, &st->gid, cap, &st->kind, cap, &st->group, cap, &st->m, 3 * cap, &st->x0, 3 * cap, &st->xref));
+  PetscCall(PetscMalloc5(cap, &st->gid, cap, &st->kind, cap, &st->group, cap, &st->m, 3 * cap, &st->xref));
+  if (st->motion) PetscCall(PetscMalloc1(3 * cap, &st->x0));
   PetscCall(PetscMalloc2(cap, &st->perm, cap, &st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -119,7 +176,8 @@ PetscErrorCode StateSort(State *st)
   for (PetscInt i = 0; i < f.n; i++) st->perm[i] = i;
   const PetscInt64 *key = st->keys, *gid = f.gid;
   std::sort(st->perm, st->perm + f.n, [&](PetscInt a, PetscInt b) { return key[a] != key[b] ? key[a] < key[b] : gid[a] < gid[b]; });
-#define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) PermuteArray(f.member, f.n, bs, st->perm, st->keys);
+#define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) \
+  if (f.member) PermuteArray(f.member, f.n, bs, st->perm, st->keys);
   SPH_PARTICLE_FIELDS(SPH_FIELD_PERMUTE)
 #undef SPH_FIELD_PERMUTE
   PermuteArray(f.rank, f.n, 1, st->perm, st->keys); // the keys are spent from here on
@@ -153,7 +211,6 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
       ui[STATE_X + d]     = f.x[3 * i + d];
       ui[STATE_V + d]     = f.v[3 * i + d];
       st->xref[3 * i + d] = f.x[3 * i + d];
-      st->x0[3 * i + d]   = f.x0[3 * i + d];
     }
     ui[STATE_RHO] = f.rho[i];
     st->gid[i]    = f.gid[i];
@@ -161,6 +218,7 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
     st->group[i]  = f.group[i];
     st->m[i]      = f.m[i];
   }
+  if (st->x0) PetscCall(PetscArraycpy(st->x0, f.x0, 3 * n));
   PetscCall(ParticlesRestoreFields(st->sw, &f));
   PetscCall(VecRestoreArrayWrite(st->U, &u));
   st->n    = n;

@@ -102,7 +102,7 @@ static PetscErrorCode TSSPHVerletGetHistory_SPHVerlet(TS ts, Vec *prev, PetscBoo
   TS_SPHVerlet *vl = (TS_SPHVerlet *)ts->data;
 
   PetscFunctionBeginUser;
-  if (!vl->prev) PetscCall(HistoryCreate(ts, &vl->prev));
+  if (!vl->prev && ts->vec_sol) PetscCall(HistoryCreate(ts, &vl->prev)); // none before the TS has a solution
   *prev    = vl->prev;
   *valid   = vl->valid;
   *dt_prev = vl->dt_prev;
@@ -197,8 +197,11 @@ PetscErrorCode VerletHistoryToSwarm(TS ts, DM sw, VerletHistory *h)
   Vec              prev;
   const PetscReal *p;
 
+  Vec              U;
+
   PetscFunctionBeginUser;
-  if (!ts) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(TSGetSolution(ts, &U));
+  if (!U) PetscFunctionReturn(PETSC_SUCCESS); // the TS has not started: h holds what a checkpoint gave
   PetscCall(TSSPHVerletGetHistory(ts, &prev, &h->valid, &h->dt));
   if (!h->valid) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(VecGetArrayRead(prev, &p));
@@ -239,7 +242,7 @@ PetscErrorCode VerletHistoryStart(const VerletHistory *h, DM sw, PetscInt64 gid0
   PetscFunctionBeginUser;
   if (!h->valid) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(ParticlesGetFields(sw, &f));
-  for (PetscInt i = 0; i < f.n; i++)
+  for (PetscInt i = 0; f.prev && i < f.n; i++) // no field: a Verlet checkpoint continued by another scheme
     if (f.gid[i] >= gid0) {
       for (PetscInt d = 0; d < 3; d++) f.prev[4 * i + d] = f.v[3 * i + d];
       f.prev[4 * i + 3] = f.rho[i];

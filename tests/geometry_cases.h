@@ -71,7 +71,7 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
   }
   PetscCall(DomainSetFromOptions(comm, dim, &dom));
   PetscCall(DomainCreate(comm, lo, hi, 2.4 * geo->dp, &dom));
-  PetscCall(ParticlesCreate(comm, &sw));
+  PetscCall(ParticlesCreate(comm, FIELD_FOR_ALL, &sw));
   PetscCall(GeometryCreateParticles(geo, &ph, &dom, sw));
   if (phys) *phys = ph;
 

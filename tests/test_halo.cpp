@@ -34,7 +34,7 @@ int main(int argc, char **argv)
   PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, 3, &dom));
   PetscCall(DomainCreate(PETSC_COMM_WORLD, lo, hi, radius, &dom));
   DM sw;
-  PetscCall(ParticlesCreate(PETSC_COMM_WORLD, &sw));
+  PetscCall(ParticlesCreate(PETSC_COMM_WORLD, FIELD_FOR_ALL, &sw));
   std::vector<PetscInt> mine;
   for (PetscInt i = 0; i < N; i++)
     if (DomainOwner(&dom, &X[3 * i]) == rank) mine.push_back(i);

@@ -23,8 +23,10 @@ static inline bool KindFollowsLaw(PetscInt k) { return k == KIND_MOVING || k == 
 static inline bool KindFluidSide(PetscInt k) { return k == KIND_FLUID || k == KIND_INLET || k == KIND_OUTLET; }
 
 // Where a field is written: in every snapshot, in checkpoints; optional: a checkpoint without
-// it is read as zeros.
-enum { FIELD_SNAPSHOT = 1, FIELD_CHECKPOINT = 2, FIELD_OPTIONAL = 4 };
+// it is read as zeros. FIELD_FOR_*: the field exists only in a run that uses what it serves
+// (ParticlesCreate's uses); elsewhere its member of ParticleFields is NULL, and it costs nothing.
+enum { FIELD_SNAPSHOT = 1, FIELD_CHECKPOINT = 2, FIELD_OPTIONAL = 4, FIELD_FOR_MOTION = 8, FIELD_FOR_MDBC = 16, FIELD_FOR_VERLET = 32 };
+enum { FIELD_FOR_ALL = FIELD_FOR_MOTION | FIELD_FOR_MDBC | FIELD_FOR_VERLET };
 
 // The particle fields, one line each: member of ParticleFields, field and dataset name,
 // components, C type, PETSc type, where it is written. Snapshots list them in this order.
@@ -37,9 +39,9 @@ enum { FIELD_SNAPSHOT = 1, FIELD_CHECKPOINT = 2, FIELD_OPTIONAL = 4 };
   F(kind, "kind", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* ParticleKind */ \
   F(group, "group", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* the object that made it */ \
   F(gid, "id", 1, PetscInt64, PETSC_INT64, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* global id, never changes */ \
-  F(x0, "initial_position", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT) /* at t = 0 (prescribed motion) */ \
-  F(ghost, "ghost_offset", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL) /* walls: to the mDBC ghost node at t = 0 */ \
-  F(prev, "previous_state", 4, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL) /* v and rho one step back (verlet.h) */
+  F(x0, "initial_position", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_FOR_MOTION) /* at t = 0 (laws, floating bodies) */ \
+  F(ghost, "ghost_offset", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_MDBC) /* walls: to the mDBC ghost node at t = 0 */ \
+  F(prev, "previous_state", 4, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_VERLET) /* v and rho one step back (verlet.h) */
 
 // Field names, for the modules that address one field.
 #define SPH_FIELD_NAME(member, name, bs, ctype, ptype, flags) static const char *const FIELD_NAME_##member = name;
@@ -67,7 +69,10 @@ typedef struct {
   PetscInt *rank; // the swarm's own: the rank a migration sends the particle to
 } ParticleFields;
 
-PetscErrorCode ParticlesCreate(MPI_Comm comm, DM *sw);
+// uses: the FIELD_FOR_* a run needs (FIELD_FOR_ALL: every field).
+PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw);
+// Whether field k of ParticleFieldList exists in this swarm.
+PetscErrorCode ParticlesHasField(DM sw, PetscInt k, PetscBool *has);
 PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f);
 PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f);
 // Every field of particle i set to zero: a creator sets what it knows, and a new field starts at 0.
@@ -91,16 +96,17 @@ typedef struct {
   Vec         U;    // their TS state, STATE_DOF per particle, in swarm order
   PetscInt    n;    // owned particles
   PetscInt    cap;  // allocated entries of the arrays below
+  PetscBool   motion; // the run has particles that follow a law or a body (x0 kept)
   PetscInt64 *gid;  // the owned particles' data that the steps do not change, in swarm order
   PetscInt   *kind, *group;
   PetscReal  *m;
-  PetscReal  *x0;   // position at t = 0, 3 each (prescribed motion)
+  PetscReal  *x0;   // position at t = 0, 3 each, in a run with motion (FIELD_FOR_MOTION), else NULL
   PetscReal  *xref; // position at the last rebuild, 3 each (displacement since; periodic images)
   PetscInt   *perm; // sort work: the permutation and the keys (then the fields' buffer)
   PetscInt64 *keys;
 } State;
 
-PetscErrorCode StateCreate(MPI_Comm comm, State *st);
+PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st);
 PetscErrorCode StateDestroy(State *st);
 // Room in the arrays below for the swarm's local size (after a migration).
 PetscErrorCode StateReserve(State *st);
