@@ -106,6 +106,8 @@ TABLE = [
     ("mesh outside the domain", OBJ3 + ["-rock_file", M("tet.stl"), "-rock_scale", "0.02", "-rock_translate", "10,10,10", "-sph_domain", "-0.1,-0.1,-0.1,0.5,0.1,0.3"], r"object rock \(mesh file .*tet.stl\) lies entirely outside -sph_domain"),
     ("a 2D mesh off the plane", D2OBJ + ["-sph_objects", "tank,column,rock", "-rock_shape", "mesh", "-rock_kind", "wall", "-rock_file", M("tet.stl"), "-rock_scale", "0.02", "-rock_translate", "0.25,0.001,0.05"], r"object rock: mesh file .*tet.stl does not cross the plane y = 0 \(its box spans y in \[0.001, 0.021\]\): in 2D an object is its section there"),
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
+    # A dbc run keeps no ghost nodes (docs/output.md): its checkpoint cannot continue as mdbc.
+    ("mdbc restart of a dbc checkpoint", ["-sph_restart", os.path.abspath("bad_input_dbc/checkpoint_000000.h5"), "-sph_boundary", "mdbc"], r"-sph_boundary mdbc: none of the \d+ wall particles has a ghost-node offset"),
 ]
 
 
@@ -129,6 +131,10 @@ if p.returncode != 0:
     print(p.stdout)
     sys.exit("the valid reference run failed")
 before = digest(work)
+dbc = os.path.abspath("bad_input_dbc")
+shutil.rmtree(dbc, ignore_errors=True)
+if subprocess.run(args + ["-sph_output_dir", dbc, "-sph_boundary", "dbc", "-ts_max_steps", "2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT).returncode != 0:
+    sys.exit("the dbc run that makes a checkpoint failed")
 failures = 0
 for what, extra, regex in TABLE:
     run = args + extra if "-sph_output_dir" in extra else args + ["-sph_output_dir", work] + extra
