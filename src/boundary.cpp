@@ -22,7 +22,7 @@ PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
 PetscErrorCode BoundaryDestroy(Boundary *bnd)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
+  PetscCall(PetscFree2(bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
   PetscCall(PetscFree(bnd->fluid_cell));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -67,11 +67,11 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt n
   PetscCall(ParticlesGetFields(sw, &f));
   PetscInt cap = bnd->cap;
   if (StateGrow(f.n, &cap)) {
-    PetscCall(PetscFree3(bnd->offset, bnd->rho, bnd->fitted));
+    PetscCall(PetscFree2(bnd->rho, bnd->fitted));
     bnd->cap = cap;
-    PetscCall(PetscMalloc3(3 * bnd->cap, &bnd->offset, bnd->cap, &bnd->rho, bnd->cap, &bnd->fitted));
+    PetscCall(PetscMalloc2(bnd->cap, &bnd->rho, bnd->cap, &bnd->fitted));
   }
-  PetscCall(PetscArraycpy(bnd->offset, f.ghost, 3 * f.n));
+  bnd->offset = f.ghost;
   PetscCall(ParticlesRestoreFields(sw, &f));
   cap = bnd->ghost_cap;
   if (StateGrow(nghost, &cap)) {

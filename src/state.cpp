@@ -116,8 +116,7 @@ PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(st, sizeof(*st)));
-  st->comm   = comm;
-  st->motion = (PetscBool)((uses & FIELD_FOR_MOTION) != 0);
+  st->comm = comm;
   PetscCall(ParticlesCreate(comm, uses, &st->sw));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -125,8 +124,7 @@ PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st)
 static PetscErrorCode StateFree(State *st)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree5(st->gid, st->kind, st->group, st->m, st->xref));
-  PetscCall(PetscFree(st->x0));
+  PetscCall(PetscFree(st->xref));
   PetscCall(PetscFree2(st->perm, st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -149,8 +147,7 @@ PetscErrorCode StateReserve(State *st)
   if (!StateGrow(n, &st->cap)) PetscFunctionReturn(PETSC_SUCCESS);
   const PetscInt cap = st->cap;
   PetscCall(StateFree(st));
-  PetscCall(PetscMalloc5(cap, &st->gid, cap, &st->kind, cap, &st->group, cap, &st->m, 3 * cap, &st->xref));
-  if (st->motion) PetscCall(PetscMalloc1(3 * cap, &st->x0));
+  PetscCall(PetscMalloc1(3 * cap, &st->xref));
   PetscCall(PetscMalloc2(cap, &st->perm, cap, &st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -213,12 +210,12 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
       st->xref[3 * i + d] = f.x[3 * i + d];
     }
     ui[STATE_RHO] = f.rho[i];
-    st->gid[i]    = f.gid[i];
-    st->kind[i]   = f.kind[i];
-    st->group[i]  = f.group[i];
-    st->m[i]      = f.m[i];
   }
-  if (st->x0) PetscCall(PetscArraycpy(st->x0, f.x0, 3 * n));
+  st->gid   = f.gid;
+  st->kind  = f.kind;
+  st->group = f.group;
+  st->m     = f.m;
+  st->x0    = f.x0;
   PetscCall(ParticlesRestoreFields(st->sw, &f));
   PetscCall(VecRestoreArrayWrite(st->U, &u));
   st->n    = n;

@@ -38,7 +38,7 @@ typedef struct {
   BoundaryType type;
   MdbcFallback fallback;
   PetscInt     cap, ghost_cap;
-  PetscReal   *offset;    // owned particles' ghost-node offsets at t = 0, 3 each (swarm order)
+  const PetscReal *offset; // owned particles' ghost-node offsets at t = 0, 3 each: the swarm's array, as State's (state.h)
   PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
   PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
   PetscBool   *fitted;    // owned particles: a wall whose density the pass set (not integrated)

@@ -96,11 +96,12 @@ typedef struct {
   Vec         U;    // their TS state, STATE_DOF per particle, in swarm order
   PetscInt    n;    // owned particles
   PetscInt    cap;  // allocated entries of the arrays below
-  PetscBool   motion; // the run has particles that follow a law or a body (x0 kept)
-  PetscInt64 *gid;  // the owned particles' data that the steps do not change, in swarm order
-  PetscInt   *kind, *group;
-  PetscReal  *m;
-  PetscReal  *x0;   // position at t = 0, 3 each, in a run with motion (FIELD_FOR_MOTION), else NULL
+  // The owned particles' data that the steps do not change, in swarm order: the swarm's own
+  // arrays, which stay in place until the swarm next changes size or order (the next rebuild,
+  // which sets them again). x0: position at t = 0, 3 each, NULL in a run without motion.
+  const PetscInt64 *gid;
+  const PetscInt   *kind, *group;
+  const PetscReal  *m, *x0;
   PetscReal  *xref; // position at the last rebuild, 3 each (displacement since; periodic images)
   PetscInt   *perm; // sort work: the permutation and the keys (then the fields' buffer)
   PetscInt64 *keys;
