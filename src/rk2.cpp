@@ -1,33 +1,46 @@
-// The three-vector theta Runge-Kutta scheme of rk2.h.
+// The two-vector theta Runge-Kutta scheme of rk2.h.
 #include <petsc/private/tsimpl.h>
 #include "sph/rk2.h"
 
 typedef struct {
-  Vec       Y;     // the second stage's state V*
-  Vec       F;     // the RHS of the stage being taken
+  Vec       Y;     // F(V), then V*, then F(V*)
   PetscReal theta; // [15]
 } TS_SPHRK2;
 
-// y = u + a f and u += b f, entry by entry: the stage state and the solution's first share.
-static PetscErrorCode StageUpdate(Vec U, Vec Y, Vec F, PetscReal a, PetscReal b)
+// With y = f on entry: y = u + a f and u += b f, entry by entry (the stage state and the
+// solution's first share).
+static PetscErrorCode StageUpdate(Vec U, Vec Y, PetscReal a, PetscReal b)
 {
-  PetscInt         n;
-  PetscReal       *u, *y;
-  const PetscReal *f;
+  PetscInt   n;
+  PetscReal *u, *y;
 
   PetscFunctionBeginUser;
   PetscCall(VecGetLocalSize(U, &n));
   PetscCall(VecGetArray(U, &u));
-  PetscCall(VecGetArrayWrite(Y, &y));
-  PetscCall(VecGetArrayRead(F, &f));
+  PetscCall(VecGetArray(Y, &y));
 #pragma omp parallel for schedule(static)
   for (PetscInt i = 0; i < n; i++) {
-    y[i] = u[i] + a * f[i];
-    u[i] += b * f[i];
+    const PetscReal f = y[i];
+    y[i]              = u[i] + a * f;
+    u[i] += b * f;
   }
-  PetscCall(VecRestoreArrayRead(F, &f));
-  PetscCall(VecRestoreArrayWrite(Y, &y));
+  PetscCall(VecRestoreArray(Y, &y));
   PetscCall(VecRestoreArray(U, &u));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// F(Y) into Y: the RHS function is called in place, which TSComputeRHSFunction does not allow.
+static PetscErrorCode RHSInPlace(TS ts, PetscReal t, Vec Y)
+{
+  TSRHSFunction rhs;
+  void         *ctx;
+
+  PetscFunctionBeginUser;
+  PetscCall(TSGetRHSFunction(ts, NULL, &rhs, &ctx));
+  PetscCheck(rhs, PetscObjectComm((PetscObject)ts), PETSC_ERR_USER, "-ts_type sphrk2 needs TSSetRHSFunction()");
+  PetscCall(PetscLogEventBegin(TS_FunctionEval, ts, Y, Y, 0));
+  PetscCall((*rhs)(ts, t, Y, Y, ctx));
+  PetscCall(PetscLogEventEnd(TS_FunctionEval, ts, Y, Y, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -38,13 +51,13 @@ static PetscErrorCode TSStep_SPHRK2(TS ts)
 
   PetscFunctionBeginUser;
   PetscCall(TSPreStage(ts, t));
-  PetscCall(TSComputeRHSFunction(ts, t, ts->vec_sol, rk->F));
   PetscCall(TSPostStage(ts, t, 0, &ts->vec_sol));
-  PetscCall(StageUpdate(ts->vec_sol, rk->Y, rk->F, dt * c, dt * (1 - rk->theta)));
+  PetscCall(TSComputeRHSFunction(ts, t, ts->vec_sol, rk->Y));
+  PetscCall(StageUpdate(ts->vec_sol, rk->Y, dt * c, dt * (1 - rk->theta)));
   PetscCall(TSPreStage(ts, t + c * dt));
-  PetscCall(TSComputeRHSFunction(ts, t + c * dt, rk->Y, rk->F));
   PetscCall(TSPostStage(ts, t + c * dt, 1, &rk->Y));
-  PetscCall(VecAXPY(ts->vec_sol, dt * rk->theta, rk->F));
+  PetscCall(RHSInPlace(ts, t + c * dt, rk->Y));
+  PetscCall(VecAXPY(ts->vec_sol, dt * rk->theta, rk->Y));
   ts->ptime += dt;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -56,7 +69,6 @@ static PetscErrorCode TSSetUp_SPHRK2(TS ts)
   PetscFunctionBeginUser;
   PetscCall(TSCheckImplicitTerm(ts));
   PetscCall(VecDuplicate(ts->vec_sol, &rk->Y));
-  PetscCall(VecDuplicate(ts->vec_sol, &rk->F));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -66,7 +78,6 @@ static PetscErrorCode TSReset_SPHRK2(TS ts)
 
   PetscFunctionBeginUser;
   PetscCall(VecDestroy(&rk->Y));
-  PetscCall(VecDestroy(&rk->F));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -29,7 +29,7 @@ DOC = os.path.join(ROOT, "docs", "options.md")
 # PETSc options worth knowing when running sph: (name, value, default or None to take it
 # from -help, description).
 PETSC_OPTIONS = [
-    ("ts_type", "<type>", None, "Time integration scheme (PETSc TS): `sphrk2`, the two-stage Runge-Kutta [15] with -sph_rk_theta in three state vectors; `sphverlet`, DualSPHysics' Verlet [16]; `rk` (with -ts_rk_type), `euler` (explicit Euler), or another explicit TS type (docs/model.md)"),
+    ("ts_type", "<type>", None, "Time integration scheme (PETSc TS): `sphrk2`, the two-stage Runge-Kutta [15] with -sph_rk_theta in two state vectors; `sphverlet`, DualSPHysics' Verlet [16]; `rk` (with -ts_rk_type), `euler` (explicit Euler), or another explicit TS type (docs/model.md)"),
     ("ts_rk_type", "<type>", None, "Runge-Kutta scheme with -ts_type rk: `theta`, the scheme of -ts_type sphrk2 in PETSc's TSRK (five state vectors), `2a` PETSc's Heun, `4` classical RK4, ... (docs/model.md)"),
     ("ts_max_time", "<real>", None, "End time of the run [s] (the built-in dam break's: 0.175 s)"),
     ("ts_max_steps", "<int>", "no limit", "Stop after this many time steps"),

@@ -4,9 +4,11 @@
 //
 //   V* = V + dt/(2 theta) F(V),   V' = V + dt ((1 - theta) F(V) + theta F(V*))
 //
-// held in three state vectors (the solution, V* and one RHS) where TS RK holds five: V takes its
-// first-stage share (1 - theta) dt F(V) as soon as V* is formed, so the RHS vector is free for
-// F(V*). The scheme is that of -ts_type rk -ts_rk_type theta, to round-off.
+// held in two state vectors where TS RK holds five: the solution V and one that holds F(V), then
+// V* (V takes its first-stage share (1 - theta) dt F(V) as V* is formed), then F(V*). The RHS
+// function is called in place for F(V*), so it must read all of its input before it writes its
+// output (sph's gathers the state into its own arrays first). The scheme is that of
+// -ts_type rk -ts_rk_type theta, to round-off.
 #include <petscts.h>
 #include "sph/compat.h"
 
