@@ -28,6 +28,13 @@
       the wave period of its heave, its pitch and the incident wave (the gauge upstream), the
       heave response amplitude (heave over wave amplitude), and its drift. Reported, with a plot
       of heave, pitch and the wave against time; nothing asserted.
+  check_floating.py heave CSV --mass M --added-mass MA --width B [--periods 1.25] [--tol 0.1]
+      A body released above its equilibrium, heave only: a damped cosine z_eq + A e^(-k t)
+      cos(w t + phi) fitted to its height over the first `periods` periods of theory,
+      2 pi sqrt((M + MA)/(rho g B)) (B: its waterline width; MA its heave added mass); the
+      period 2 pi/w within tol of it, and the motion decays (k > 0, and over the window's last
+      quarter the swing at most half the release offset). The window: the release, the first
+      trough and crest, while the swing stands well above the body's noise.
   check_floating.py rest CSV --height H --floor Z --dp DP
       A box heavier than water sinking onto a fixed floor at Z: its bottom (z - H/2) never
       below the floor's face, and at the end at rest (below 0.02 m/s) within 2 dp above it.
@@ -214,6 +221,27 @@ def response(a):
         print(f"plot: {a.plot}")
 
 
+def heave(a):
+    from scipy.optimize import curve_fit
+    d = np.genfromtxt(a.csv, delimiter=",", names=True)
+    T = 2 * np.pi * np.sqrt((a.mass + a.added_mass) / (a.rho * a.g * a.width))
+    m = d["time"] <= a.periods * T
+    t, z = d["time"][m], d["z"][m]
+    check(t[-1] >= 0.95 * a.periods * T, f"the record reaches {a.periods:g} periods of theory ({t[-1]:.3f} s of {a.periods * T:.3f} s)")
+    f = lambda t, ze, A, k, w, ph: ze + A * np.exp(-k * t) * np.cos(w * t + ph)
+    p, _ = curve_fit(f, t, z, p0=[z[-1], z[0] - z[-1], 1.0, 2 * np.pi / T, 0.0])
+    ze, A, k, w, ph = p
+    rms = np.sqrt(np.mean((f(t, *p) - z) ** 2))
+    got = 2 * np.pi / abs(w)
+    print(f"theory: 2 pi sqrt((M + MA)/(rho g B)) = {T:.4f} s (without added mass {T * np.sqrt(a.mass / (a.mass + a.added_mass)):.4f} s)")
+    print(f"fit over [0, {t[-1]:.3f}] s: z_eq {ze:.5f} m, release offset {z[0] - ze:+.5f} m, decay rate {k:.3f} 1/s "
+          f"(damping ratio {k / np.hypot(w, k):.3f}), period {got:.4f} s, rms misfit {rms:.1e} m")
+    check(abs(got - T) <= a.tol * T, f"period within {100 * a.tol:g} % of theory ({100 * (got - T) / T:+.1f} %)")
+    late = z[t >= 0.75 * t[-1]]
+    swing = np.abs(late - ze).max()
+    check(k > 0 and swing <= 0.5 * abs(z[0] - ze), f"decays: rate {k:.3f} 1/s, swing over the last quarter {swing:.2e} m against the release offset {abs(z[0] - ze):.2e} m")
+
+
 def rest(a):
     d = np.genfromtxt(a.csv, delimiter=",", names=True)
     bottom = d["z"] - a.height / 2
@@ -264,6 +292,10 @@ s = sub.add_parser("response")
 s.add_argument("csv"); s.add_argument("gauge_csv")
 s.add_argument("--period", type=float, required=True); s.add_argument("--window", required=True)
 s.add_argument("--gauge", default="h_04"); s.add_argument("--plot")
+s = sub.add_parser("heave")
+s.add_argument("csv"); s.add_argument("--mass", type=float, required=True); s.add_argument("--added-mass", type=float, required=True)
+s.add_argument("--width", type=float, required=True); s.add_argument("--periods", type=float, default=1.25)
+s.add_argument("--tol", type=float, default=0.1); s.add_argument("--rho", type=float, default=1000); s.add_argument("--g", type=float, default=9.81)
 s = sub.add_parser("rest")
 s.add_argument("csv"); s.add_argument("--height", type=float, required=True); s.add_argument("--floor", type=float, required=True)
 s.add_argument("--dp", type=float, required=True)
@@ -271,6 +303,6 @@ s = sub.add_parser("contact")
 s.add_argument("dir"); s.add_argument("--groups", required=True); s.add_argument("--dp", type=float, required=True)
 s.add_argument("--min", type=float, default=0.5)
 a = ap.parse_args()
-{"contact": contact, "rest": rest, "spin": spin, "draft": draft, "buoyancy": buoyancy, "momentum": momentum, "roll": roll, "response": response}[a.mode](a)
+{"contact": contact, "heave": heave, "rest": rest, "spin": spin, "draft": draft, "buoyancy": buoyancy, "momentum": momentum, "roll": roll, "response": response}[a.mode](a)
 print("FAILED: " + "; ".join(failed) if failed else "all checks passed")
 sys.exit(1 if failed else 0)

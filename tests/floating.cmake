@@ -71,6 +71,17 @@ sph_validation_run(floating_released_run 1 floating_released ${HEAVE_CASE} -box_
   -ts_max_time 3 -sph_output_dir floating_released)
 sph_validation_check(floating_released_draft floating_released ${SPH_FLOATING} draft floating_released/body_box.csv floating_released/gauge_height.csv
   --height 0.4 --ratio 0.5 --window 2,3 --report-only)
+# Heave decay in 2D: a circle of radius R = 0.15 m (15 dp across), density 500 (it floats half
+# immersed), heave only, released 20 % of its draft (0.029 m) above equilibrium in water 0.6 m
+# deep, 1.5 m from each end wall (its waves come back after the fitted window). Its period
+# within 10 % of 2 pi sqrt((m + m_a)/(rho g 2R)) with m = rho_b pi R^2 and the heave added mass
+# of a half-immersed circular cylinder m_a = rho pi R^2/2 (Korotkin 2009, Added Masses of Ship
+# Structures, ch. 5), and decaying.
+sph_validation_run(floating_heave_run 2 floating_heave -sph_dim 2 -sph_dp 0.02 -sph_objects tank,cyl,water -tank_shape box -tank_kind wall
+  -tank_hollow true -tank_box -1.5,0,1.5,1 -cyl_shape cylinder -cyl_kind wall -cyl_center 0,0.635 -cyl_radius 0.15 -cyl_motion floating
+  -cyl_density 500 -cyl_fix x,ry -water_shape box -water_kind fluid -water_box -1.5,0,1.5,0.6 -ts_max_time 1.25 -sph_probe_interval 0.01
+  -sph_output_interval 0 -sph_output_dir floating_heave)
+sph_validation_check(floating_heave_period floating_heave ${SPH_FLOATING} heave floating_heave/body_cyl.csv --mass 35.343 --added-mass 35.343 --width 0.3)
 add_test(NAME floating_restart_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --np-straight 3 --dir floating_restart_np2_to_np3
   -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${FLOATING_RESTART})
 set_tests_properties(floating_restart_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}" PROCESSORS 3)
