@@ -265,8 +265,12 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   RhsMaxima        mx;
   PetscInt64       npairs;
 
+  PetscInt         nsw;
+
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SPH_RHS, 0, 0, 0, 0));
+  PetscCall(DMSwarmGetLocalSize(st->sw, &nsw)); // st's arrays are the swarm's: it must not have changed since the rebuild
+  PetscCheck(nsw == st->n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "the swarm holds %" PetscInt_FMT " particles, the state %" PetscInt_FMT ": the swarm changed since the last rebuild", nsw, st->n);
   PetscCall(VecGetArrayRead(U, &u));
   PetscCall(VecGetArrayWrite(F, &f));
   PetscCall(HaloUpdateBegin(halo, u));
