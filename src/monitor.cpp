@@ -92,7 +92,10 @@ PetscErrorCode MonitorCheckStep(Monitor *mon, const State *st, const Physics *ph
   for (PetscInt i = 0; i < st->n; i++) {
     const PetscReal *ui = &u[STATE_DOF * i];
     PetscReal        d2 = 0;
-    for (PetscInt d = 0; d < 3; d++) d2 += (ui[STATE_X + d] - st->xref[3 * i + d]) * (ui[STATE_X + d] - st->xref[3 * i + d]);
+    for (PetscInt d = 0; d < 3; d++) {
+      const PetscReal e = ui[STATE_X + d] - (PetscReal)st->xref[3 * i + d];
+      d2 += e * e;
+    }
     loc.displacement2 = PetscMax(loc.displacement2, d2);
     if (bad < 0 && (reason = BadState(mon, ph, ui))) bad = i;
   }

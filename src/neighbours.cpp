@@ -24,7 +24,7 @@ PetscErrorCode CellListDestroy(CellList *cl)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree(cl->start));
-  PetscCall(PetscFree4(cl->order, cl->cellof, cl->xs, cl->gs));
+  PetscCall(PetscFree3(cl->order, cl->cellof, cl->xs));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -36,9 +36,9 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   PetscCall(PetscLogEventBegin(SPH_Neighbours, 0, 0, 0, 0));
   PetscInt cap = cl->cap;
   if (StateGrow(np, &cap)) {
-    PetscCall(PetscFree4(cl->order, cl->cellof, cl->xs, cl->gs));
+    PetscCall(PetscFree3(cl->order, cl->cellof, cl->xs));
     cl->cap = cap;
-    PetscCall(PetscMalloc4(cl->cap, &cl->order, cl->cap, &cl->cellof, 3 * cl->cap, &cl->xs, cl->cap, &cl->gs));
+    PetscCall(PetscMalloc3(cl->cap, &cl->order, cl->cap, &cl->cellof, 3 * cl->cap, &cl->xs));
   }
   cl->np = np;
   PetscCall(PetscArrayzero(cl->start, cl->ncell + 1));
@@ -52,21 +52,17 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   for (PetscInt i = 0; i < np; i++) {
     const PetscInt s = cl->start[cl->cellof[i]]++;
     cl->order[s]     = i;
-    cl->gs[s]        = i < na ? gida[i] : gidb[i - na];
   }
   for (PetscInt c = cl->ncell; c > 0; c--) cl->start[c] = cl->start[c - 1];
   cl->start[0] = 0;
   // Within each cell, order by global id (insertion sort: cells hold a few, mostly sorted).
+  const auto gid = [&](PetscInt i) { return i < na ? gida[i] : gidb[i - na]; };
   for (PetscInt c = 0; c < cl->ncell; c++)
     for (PetscInt s = cl->start[c] + 1; s < cl->start[c + 1]; s++) {
-      const PetscInt64 g = cl->gs[s];
       const PetscInt   o = cl->order[s];
+      const PetscInt64 g = gid(o);
       PetscInt         t = s;
-      for (; t > cl->start[c] && cl->gs[t - 1] > g; t--) {
-        cl->gs[t]    = cl->gs[t - 1];
-        cl->order[t] = cl->order[t - 1];
-      }
-      cl->gs[t]    = g;
+      for (; t > cl->start[c] && gid(cl->order[t - 1]) > g; t--) cl->order[t] = cl->order[t - 1];
       cl->order[t] = o;
     }
   for (PetscInt s = 0; s < np; s++) {

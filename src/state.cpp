@@ -207,7 +207,7 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
     for (PetscInt d = 0; d < 3; d++) {
       ui[STATE_X + d]     = f.x[3 * i + d];
       ui[STATE_V + d]     = f.v[3 * i + d];
-      st->xref[3 * i + d] = f.x[3 * i + d];
+      st->xref[3 * i + d] = (float)f.x[3 * i + d];
     }
     ui[STATE_RHO] = f.rho[i];
   }

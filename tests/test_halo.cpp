@@ -88,14 +88,15 @@ int main(int argc, char **argv)
   for (PetscInt c = 0; c < cl.ncell; c++)
     for (PetscInt s = cl.start[c]; s < cl.start[c + 1]; s++) {
       if (cl.order[s] >= n) continue;
-      const PetscInt64        gi = cl.gs[s];
+      const auto              gid = [&](PetscInt t) { return cl.order[t] < n ? gown[cl.order[t]] : halo.gid[cl.order[t] - n]; };
+      const PetscInt64        gi  = gid(s);
       std::vector<PetscInt64> a, b;
       const PetscInt          m = CellListNeighbours(&cl, s, c, radius * radius, nb.data(), dx.data(), dy.data(), dz.data(), r2.data());
       for (PetscInt q = 0; q < m; q++) {
         const PetscInt  t    = nb[q];
         const PetscReal e[3] = {cl.xs[3 * s] - cl.xs[3 * t], cl.xs[3 * s + 1] - cl.xs[3 * t + 1], cl.xs[3 * s + 2] - cl.xs[3 * t + 2]};
         if (e[0] != dx[q] || e[1] != dy[q] || e[2] != dz[q] || e[0] * e[0] + e[1] * e[1] + e[2] * e[2] != r2[q]) bad_nb++; // the offsets it returns
-        a.push_back(cl.gs[t]);
+        a.push_back(gid(t));
       }
       for (PetscInt j = 0; j < N; j++) {
         PetscReal r2 = 0;

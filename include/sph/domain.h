@@ -67,7 +67,8 @@ static inline void DomainWrap(const Domain *dom, PetscReal x[3])
     }
 }
 // The periodic image of x nearest to xref (x unchanged along non-periodic directions).
-static inline void DomainNearestImage(const Domain *dom, const PetscReal xref[3], PetscReal x[3])
+template <class T>
+static inline void DomainNearestImage(const Domain *dom, const T xref[3], PetscReal x[3])
 {
   for (PetscInt d = 0; d < 3; d++)
     if (dom->periodic[d]) {

@@ -20,7 +20,6 @@ typedef struct {
   PetscInt  *order;       // sorted position -> input index (owned first, then ghosts)
   PetscInt  *cellof;      // input index -> local cell
   PetscReal *xs;          // positions in sorted order, 3 per particle
-  PetscInt64 *gs;         // global ids in sorted order
 } CellList;
 
 // layers: DMDA cell layers added around this rank's cells (they must cover the halo width).

@@ -102,7 +102,10 @@ typedef struct {
   const PetscInt64 *gid;
   const PetscInt   *kind, *group;
   const PetscReal  *m, *x0;
-  PetscReal  *xref; // position at the last rebuild, 3 each (displacement since; periodic images)
+  // Position at the last rebuild, 3 each: for the displacement since, against the skin, and the
+  // periodic image near it. Single precision is enough for both (its 6e-8 |x| against a skin
+  // of a fraction of h) and saves 12 bytes per particle.
+  float      *xref;
   PetscInt   *perm; // sort work: the permutation and the keys (then the fields' buffer)
   PetscInt64 *keys;
 } State;
