@@ -6,11 +6,10 @@
       Euler's equations integrated here (RK4, 100 steps per output interval), the angular
       momentum I w and the kinetic energy w.I w/2 conserved, their drift falling with the
       step at the scheme's order (CSV_HALF: the same run at half the step).
-  check_floating.py draft CSV GAUGE_CSV --height H --ratio RB --window T0,T1 [--tol 0.02] [--report-only]
+  check_floating.py draft CSV GAUGE_CSV --height H --ratio RB --window T0,T1 [--tol 0.02]
       A box of height H and density RB times the water's, released near its equilibrium:
       over the window its mean draft (the water level of the height gauges minus the bottom
-      of the box, z - H/2) within tol of RB H (Archimedes). --report-only: a miss is printed
-      as MISS and does not fail.
+      of the box, z - H/2) within tol of RB H (Archimedes).
   check_floating.py buoyancy CSV GAUGE_CSV --width B --bottom ZB --window T0,T1 [--tol 0.01]
       A box of width B held with its bottom at ZB (-NAME_fix x,z,ry, 2D): the mean vertical
       force on it within tol of Archimedes' rho0 g B (level - ZB).
@@ -131,12 +130,7 @@ def draft(a):
     want = a.ratio * a.height
     print(f"window [{t0:g}, {t1:g}] s: water level {level:.5f} m, centre of mass {z.mean():.5f} m "
           f"(swinging {z.max() - z.min():.2e} m), draft {got:.5f} m against rho_b/rho_w H = {want:.5f} m")
-    ok = abs(got - want) <= a.tol * want
-    what = f"draft within {100 * a.tol:g} % ({100 * (got - want) / want:+.2f} %)"
-    if a.report_only and not ok:
-        print(f"{what}  MISS (reported, not asserted)")
-    else:
-        check(ok, what)
+    check(abs(got - want) <= a.tol * want, f"draft within {100 * a.tol:g} % ({100 * (got - want) / want:+.2f} %)")
 
 
 def buoyancy(a):
@@ -277,7 +271,6 @@ s = sub.add_parser("draft")
 s.add_argument("csv"); s.add_argument("gauge")
 s.add_argument("--height", type=float, required=True); s.add_argument("--ratio", type=float, required=True)
 s.add_argument("--window", required=True); s.add_argument("--tol", type=float, default=0.02)
-s.add_argument("--report-only", action="store_true")
 s = sub.add_parser("buoyancy")
 s.add_argument("csv"); s.add_argument("gauge")
 s.add_argument("--width", type=float, required=True); s.add_argument("--bottom", type=float, required=True)
