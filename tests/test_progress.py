@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The progress line: while a run of some 20 seconds goes on, a line every -sph_monitor seconds
+"""The progress line: while a run of some 10 to 30 seconds goes on, a line every -sph_monitor seconds
 with step, t / t_end, dt, particles, particle-steps/s and an estimated time to finish. Checks
 that the lines come at about that interval, that steps and times grow, that the throughput agrees
 with the end-of-run summary (within a factor 2) and that, past a quarter of the run, elapsed + ETA
