@@ -165,7 +165,8 @@ set(STIRRER -options_file ${PROJECT_SOURCE_DIR}/cases/mixing_tank.opts -sph_dp 0
 sph_mpi_test(motion_stirrer_np1 1 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph_output_dir motion_np1)
 sph_mpi_test(motion_stirrer_np3 3 $<TARGET_FILE:test_motion_run> ${STIRRER} -sph_output_dir motion_np3)
 
-# No leak: the CI dam break, and a tank sloshed by a piston for three periods, on 1 and 3 ranks.
+# No leak: the CI dam break on 1 and 3 ranks, and a tank sloshed by a piston for three periods
+# on 3 (results are bitwise the same on any rank count: the parallel_* and motion_* tests).
 add_test(NAME leak_dambreak_np3 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_ci --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
 set_tests_properties(leak_dambreak_np3 PROPERTIES FIXTURES_REQUIRED dambreak)
 # The built-in default case is the same dam break: run it on one rank.
@@ -174,12 +175,10 @@ set_tests_properties(dambreak_default_np1 PROPERTIES FIXTURES_SETUP dambreak_def
 add_test(NAME leak_dambreak_np1 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py dambreak_default --box 0,0,0,0.3429,0.02286,inf --margin 0.0028575)
 set_tests_properties(leak_dambreak_np1 PROPERTIES FIXTURES_REQUIRED dambreak_default)
 set(SLOSH -options_file ${PROJECT_SOURCE_DIR}/cases/piston_slosh.opts -sph_output_interval 0.25)
-foreach(np 1 3)
-  sph_mpi_test(slosh_run_np${np} ${np} $<TARGET_FILE:sph> ${SLOSH} -sph_output_dir slosh_np${np})
-  set_tests_properties(slosh_run_np${np} PROPERTIES FIXTURES_SETUP slosh_np${np})
-  add_test(NAME leak_slosh_np${np} COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py slosh_np${np} --box 0,0,0,0.46,0.08,inf --margin 0.01)
-  set_tests_properties(leak_slosh_np${np} PROPERTIES FIXTURES_REQUIRED slosh_np${np})
-endforeach()
+sph_mpi_test(slosh_run_np3 3 $<TARGET_FILE:sph> ${SLOSH} -sph_output_dir slosh_np3)
+set_tests_properties(slosh_run_np3 PROPERTIES FIXTURES_SETUP slosh_np3)
+add_test(NAME leak_slosh_np3 COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inside.py slosh_np3 --box 0,0,0,0.46,0.08,inf --margin 0.01)
+set_tests_properties(leak_slosh_np3 PROPERTIES FIXTURES_REQUIRED slosh_np3)
 
 # -help lists every option the code reads, and docs/options.md is what -help prints.
 add_test(NAME options_doc COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_options_doc.py $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR})
