@@ -235,12 +235,13 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
     NeighbourIndex *nb;
     PetscReal      *bx, *by, *bz, *br2;
     NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
-    const bool near_active = CellListAnyNear(cl, w->active, c);
+    int near_active = -1; // whether a moving particle is within reach of the cell: asked once, and only for a fixed wall
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++) {
       const PetscInt i = cl->order[s];
       if (i >= nown) continue; // ghosts get their RHS on their owner
       const PetscInt kindi = w->kind[s];
       PairSum        sum   = {0, {0, 0, 0}, {0, 0, 0}, 0, {0, 0, 0}, {0, 0, 0}, 0};
+      if (KindIsFixedWall(kindi) && near_active < 0) near_active = CellListAnyNear(cl, w->active, c);
       if (kindi != KIND_INLET && (!KindIsFixedWall(kindi) || near_active)) { // an inlet's buffer follows its law alone
         PetscInt n = CellListNeighbours(cl, s, c, ph->kernel.support2, nb, bx, by, bz, br2);
         if (KindIsFixedWall(kindi)) n = DropWalls(w->kind, n, nb, bx, by, bz, br2); // fixed walls: no relative motion

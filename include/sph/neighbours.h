@@ -51,27 +51,39 @@ typedef ptrdiff_t NeighbourIndex;
 // sqrt(r2max), cell by cell in a fixed order, written to nb[] with dx = x - x_t in dx[], dy[],
 // dz[] and r2 = |dx|^2 in r2[]; returns their number. The arrays need room for the candidates,
 // CellListMaxCandidates. Compacted lists let the pair loop run over neighbours only, in SIMD.
+// Three passes, since only the first and the last vectorise: the candidates' distances (SIMD),
+// the compaction of those in reach (one compare and two stores each), their offsets (SIMD).
 static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal x[3], PetscInt skip, PetscInt cell, PetscReal r2max, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
-  const PetscInt  ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
-  const PetscReal xi = x[0], yi = x[1], zi = x[2];
-  const PetscInt  R  = cl->reach;
-  PetscInt        n  = 0;
+  const PetscInt   ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
+  const PetscReal  xi = x[0], yi = x[1], zi = x[2];
+  const PetscReal *xs = cl->xs;
+  const PetscInt   R  = cl->reach;
+  PetscInt         n  = 0;
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
     for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
       const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
-      for (PetscInt t = t0; t < t1; t++) { // branch-free: write every candidate, keep those in reach
-        const PetscReal ex = xi - cl->xs[3 * t], ey = yi - cl->xs[3 * t + 1], ez = zi - cl->xs[3 * t + 2];
-        const PetscReal e2 = ex * ex + ey * ey + ez * ez;
+      PetscReal     *e2 = r2 + n; // the row's squared distances, past the neighbours kept so far
+#pragma omp simd
+      for (PetscInt t = t0; t < t1; t++) {
+        const PetscReal ex = xi - xs[3 * t], ey = yi - xs[3 * t + 1], ez = zi - xs[3 * t + 2];
+        e2[t - t0] = ex * ex + ey * ey + ez * ez;
+      }
+      for (PetscInt t = t0; t < t1; t++) { // in place: r2[n] lies at or before e2[t - t0]
+        const PetscReal d2 = e2[t - t0];
         nb[n] = t;
-        dx[n] = ex;
-        dy[n] = ey;
-        dz[n] = ez;
-        r2[n] = e2;
-        n += (e2 < r2max) & (t != skip);
+        r2[n] = d2;
+        n += (d2 < r2max) & (t != skip);
       }
     }
+#pragma omp simd
+  for (PetscInt q = 0; q < n; q++) {
+    const NeighbourIndex t = nb[q];
+    dx[q] = xi - xs[3 * t];
+    dy[q] = yi - xs[3 * t + 1];
+    dz[q] = zi - xs[3 * t + 2];
+  }
   return n;
 }
 
