@@ -59,24 +59,32 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
   const PetscReal  xi = x[0], yi = x[1], zi = x[2];
   const PetscReal *xs = cl->xs;
   const PetscInt   R  = cl->reach;
-  PetscInt         n  = 0;
+  PetscInt         n = 0, m = 0, p0 = 0, p1 = 0; // m candidates' distances stored; the previous row's p0 .. p1-1 not yet compacted
+  const auto       compact = [&]() {
+    for (PetscInt t = p0; t < p1; t++) { // in place: r2[n] lies at or before r2[m - (p1 - t)]
+      const PetscReal d2 = r2[m - (p1 - t)];
+      nb[n] = t;
+      r2[n] = d2;
+      n += (d2 < r2max) & (t != skip);
+    }
+  };
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
     for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
       const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
-      PetscReal     *e2 = r2 + n; // the row's squared distances, past the neighbours kept so far
+      PetscReal     *e2 = r2 + m + (p1 - p0) - t0; // this row's distances, after the previous row's
 #pragma omp simd
       for (PetscInt t = t0; t < t1; t++) {
         const PetscReal ex = xi - xs[3 * t], ey = yi - xs[3 * t + 1], ez = zi - xs[3 * t + 2];
-        e2[t - t0] = ex * ex + ey * ey + ez * ez;
+        e2[t] = ex * ex + ey * ey + ez * ez;
       }
-      for (PetscInt t = t0; t < t1; t++) { // in place: r2[n] lies at or before e2[t - t0]
-        const PetscReal d2 = e2[t - t0];
-        nb[n] = t;
-        r2[n] = d2;
-        n += (d2 < r2max) & (t != skip);
-      }
+      m += p1 - p0; // the previous row, compacted while this row's stores retire
+      compact();
+      p0 = t0;
+      p1 = t1;
     }
+  m += p1 - p0;
+  compact();
 #pragma omp simd
   for (PetscInt q = 0; q < n; q++) {
     const NeighbourIndex t = nb[q];
