@@ -3,6 +3,8 @@
 #include "sph/errors.h"
 #include "sph/log.h"
 #include <petscviewerhdf5.h>
+#include <array>
+#include <utility>
 
 PetscErrorCode RhsSetFromOptions(MPI_Comm comm, Rhs *rhs)
 {
@@ -104,9 +106,10 @@ static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, NeighbourInd
 }
 
 // Adds neighbour q of sorted position s to the sums. A function of its own so that its arrays
-// are scalarised after inlining (an OpenMP simd loop cannot vectorise arrays declared in its body).
+// are scalarised after inlining (an OpenMP simd loop cannot vectorise arrays declared in its body),
+// and always inlined: a call in the loop stops its vectorisation.
 template <KernelType K, bool Series, unsigned Opt>
-static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt q, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu, PetscReal &s0, PetscReal &s1, PetscReal &s2, PetscReal &g0, PetscReal &g1, PetscReal &g2, PetscReal &dr)
+__attribute__((always_inline)) static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt q, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu, PetscReal &s0, PetscReal &s1, PetscReal &s2, PetscReal &g0, PetscReal &g1, PetscReal &g2, PetscReal &dr)
 {
   const NeighbourIndex t = nb[q];
   const PetscReal dx[3] = {bx[q], by[q], bz[q]};
@@ -144,22 +147,24 @@ __attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsW
   *sum = {drho, {a0, a1, a2}, {x0, x1, x2}, mu, {s0, s1, s2}, {g0, g1, g2}, dr};
 }
 
+typedef void (*NeighbourSumFn)(const Physics *, const RhsWork *, PetscInt, bool, PetscInt, const NeighbourIndex[], const PetscReal[], const PetscReal[], const PetscReal[], const PetscReal[], PairSum *);
+
+// NeighbourSum<K> for every series test and set of pair options, indexed by opt + PAIR_OPTS series.
+template <KernelType K, unsigned... I>
+static constexpr std::array<NeighbourSumFn, sizeof...(I)> NeighbourSumTable(std::integer_sequence<unsigned, I...>)
+{
+  return {&NeighbourSum<K, (I >= PAIR_OPTS), I % PAIR_OPTS>...};
+}
+
 // NeighbourSum with the series test and the pair options fixed at compile time.
 template <KernelType K>
 static inline void NeighbourSumK(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
-  const bool     series = w->p[s] >= ph->p_series;
-  const unsigned opt    = (ph->dissipation == DISSIPATION_RIEMANN ? PAIR_RIEMANN : 0) | (ph->shift_coef > 0 && fluid ? PAIR_SHIFT : 0);
-  switch (opt + 4 * series) {
-  case 0: NeighbourSum<K, false, 0>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 1: NeighbourSum<K, false, PAIR_RIEMANN>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 2: NeighbourSum<K, false, PAIR_SHIFT>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 3: NeighbourSum<K, false, PAIR_RIEMANN | PAIR_SHIFT>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 4: NeighbourSum<K, true, 0>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 5: NeighbourSum<K, true, PAIR_RIEMANN>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case 6: NeighbourSum<K, true, PAIR_SHIFT>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  default: NeighbourSum<K, true, PAIR_RIEMANN | PAIR_SHIFT>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
-  }
+  static constexpr auto table  = NeighbourSumTable<K>(std::make_integer_sequence<unsigned, 2 * PAIR_OPTS>());
+  const bool            series = w->p[s] >= ph->p_series;
+  const unsigned        opt    = (ph->dissipation == DISSIPATION_RIEMANN ? PAIR_RIEMANN : 0) | (ph->shift_coef > 0 && fluid ? PAIR_SHIFT : 0) |
+                       (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0); // both act on fluid particles only
+  table[opt + PAIR_OPTS * series](ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
 }
 
 // NeighbourSum with the kernel fixed at compile time as well.

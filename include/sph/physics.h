@@ -146,7 +146,9 @@ typedef struct {
 } PairSum;
 
 // The options of the pair terms fixed at compile time (a template argument of PairInteractionOf).
-enum { PAIR_RIEMANN = 1, PAIR_SHIFT = 2 };
+// PAIR_NO_DIFFUSION and PAIR_NO_XSPH leave out terms that are off (delta_coef = 0, eps_xsph = 0),
+// whose work the selects would otherwise do for nothing.
+enum { PAIR_RIEMANN = 1, PAIR_SHIFT = 2, PAIR_NO_DIFFUSION = 4, PAIR_NO_XSPH = 8, PAIR_OPTS = 16 };
 
 // What the pair terms need of each particle: density, pressure, speed of sound, mass, and the
 // quotients P = p/rho^2 and V = m/rho, computed once per particle rather than once per pair.
@@ -196,7 +198,8 @@ static inline PetscReal PairLaminarViscosity(const Physics *ph, const PairPartic
 // One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j; a and b: particles i
 // and j; fluid_pair: both are fluid (XSPH and density diffusion act between fluid particles
 // only). K: the kernel (ph->kernel.type); Series: as for PhysicsHydrostaticDensityDifference;
-// Opt: PAIR_RIEMANN (ph->dissipation is riemann), PAIR_SHIFT (ph->shifting is on).
+// Opt: PAIR_RIEMANN (ph->dissipation is riemann), PAIR_SHIFT (ph->shifting is on),
+// PAIR_NO_DIFFUSION (no density diffusion), PAIR_NO_XSPH (its sum not needed).
 // Straight-line code with selects, no branches, so that the loop over neighbours vectorises.
 // [n]: the equations of docs/model.md.
 template <KernelType K, bool Series, unsigned Opt>
@@ -217,14 +220,18 @@ static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], P
   // Density diffusion [7] (Molteni & Colagrossi 2009): 2 delta h c0 sum_j ((rho_i - rho_j)
   // + (rho_j^H - rho_i^H)) F m_j/rho_j, with the hydrostatic part [8] only for Fourtakas et al.
   // (2019) (F < 0: rho_i moves towards rho_j); delta_coef = 0 when off.
-  const PetscReal rhoH  = PhysicsHydrostaticDensityDifference<Series>(ph, dx, a.rho, a.p); // computed in any case: no conditional loads
-  const PetscReal hydro = ph->delta_sph == DELTA_SPH_FOURTAKAS ? rhoH : 0.0;
-  const PetscReal diff  = ph->delta_coef * (a.rho - b.rho + hydro) * F * b.V; // V = m/rho
+  if constexpr (!(Opt & PAIR_NO_DIFFUSION)) {
+    const PetscReal rhoH  = PhysicsHydrostaticDensityDifference<Series>(ph, dx, a.rho, a.p); // computed in any case: no conditional loads
+    const PetscReal hydro = ph->delta_sph == DELTA_SPH_FOURTAKAS ? rhoH : 0.0;
+    const PetscReal diff  = ph->delta_coef * (a.rho - b.rho + hydro) * F * b.V; // V = m/rho
+    s->drho += fluid_pair ? diff : 0.0;
+  }
   // XSPH [9] (Monaghan 1989): v_i += eps sum_j m_j/rho_ij (v_j - v_i) W_ij
-  const PetscReal Wr = KernelWOf<K>(&ph->kernel, r);
-  const PetscReal w  = b.m * irhob * Wr;
-  s->drho += fluid_pair ? diff : 0.0;
-  for (PetscInt d = 0; d < 3; d++) s->xsph[d] -= fluid_pair ? w * dv[d] : 0.0;
+  const PetscReal Wr = (Opt & (PAIR_SHIFT | PAIR_NO_XSPH)) == PAIR_NO_XSPH ? 0.0 : KernelWOf<K>(&ph->kernel, r);
+  if constexpr (!(Opt & PAIR_NO_XSPH)) {
+    const PetscReal w = b.m * irhob * Wr;
+    for (PetscInt d = 0; d < 3; d++) s->xsph[d] -= fluid_pair ? w * dv[d] : 0.0;
+  }
   if constexpr (Opt & PAIR_SHIFT) { // shifting [18] (Sun et al. 2017), with every neighbour, walls too
     const PetscReal gw = b.V * F, q = Wr * ph->shift_w0inv, q2 = q * q;
     const PetscReal gs = gw * (1.0 + ph->shift_R * q2 * q2);
