@@ -14,9 +14,44 @@
   #error "output.cpp writes real Vecs: a complex build would add a trailing dimension to every dataset"
 #endif
 
-// Each field becomes dataset /<name> of shape (N, bs), or (N) for bs = 1; VecView adds no
-// further dimension. Output::vecs holds one Vec per field of the list, in its order.
-static_assert(sizeof(((Output *)nullptr)->vecs) / sizeof(Vec) == SPH_FIELD_COUNT, "one Vec per particle field");
+// Each field becomes dataset /<name> of shape (N, bs), or (N) for bs = 1, as VecView writes and
+// VecLoad reads it.
+
+// Writes the n local records of bs values of memory type mtype at data as this rank's rows, in
+// rank order, of the new dataset /name of the viewer's file: doubles, stored contiguous (HDF5
+// converts integers, exact below 2^53). Not VecView: it makes each dataset a single chunk of
+// the whole array, which HDF5 copies into a buffer of its own while it writes (at 1e6
+// particles 52 bytes per particle at the memory's peak).
+static PetscErrorCode WriteDataset(MPI_Comm comm, PetscViewer viewer, const char *name, PetscInt bs, PetscInt n, hid_t mtype, const void *data)
+{
+  hid_t      file;
+  PetscInt64 nl = n, off = 0, N = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5GetFileId(viewer, &file));
+  PetscCallMPI(MPI_Exscan(&nl, &off, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(&nl, &N, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) off = 0; // MPI_Exscan leaves rank 0's result undefined
+  const int     dim      = bs > 1 ? 2 : 1;
+  const hsize_t dims[2]  = {(hsize_t)N, (hsize_t)bs}, start[2] = {(hsize_t)off, 0}, count[2] = {(hsize_t)n, (hsize_t)bs};
+  const hid_t   fspace   = H5Screate_simple(dim, dims, NULL);
+  const hid_t   mspace   = H5Screate_simple(dim, count, NULL);
+  const hid_t   dset     = fspace < 0 ? -1 : H5Dcreate2(file, name, H5T_NATIVE_DOUBLE, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t   xfer     = H5Pcreate(H5P_DATASET_XFER);
+  herr_t        err      = fspace < 0 || mspace < 0 || dset < 0 || xfer < 0 ? -1 : 0;
+  if (!err) err = n > 0 ? H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL) : H5Sselect_none(fspace);
+  if (!err && n == 0) err = H5Sselect_none(mspace);
+  if (!err) err = H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+  if (!err) err = H5Dwrite(dset, mtype, mspace, fspace, xfer, data);
+  if (xfer >= 0) H5Pclose(xfer);
+  if (dset >= 0) H5Dclose(dset);
+  if (mspace >= 0) H5Sclose(mspace);
+  if (fspace >= 0) H5Sclose(fspace);
+  PetscCheck(err >= 0, PETSC_COMM_SELF, SPH_ERR_RUN, "HDF5 could not write dataset %s (%lld particles)", name, (long long)N);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 // Rank 0 only: creates dir and its parents and checks a file can be made in it.
 // Returns 0 or an errno value.
@@ -41,7 +76,6 @@ PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out)
   *out = Output{}; // count 0 and next 0: the first snapshot is at t = 0
   PetscCall(PetscStrncpy(out->dir, "output", sizeof(out->dir)));
   out->interval = 0.01;
-  out->nlocal   = -1;
   PetscOptionsBegin(comm, NULL, "Output options", NULL);
   PetscCall(PetscOptionsString("-sph_output_dir", "Folder for the snapshots and particles.xdmf, created with its parents (default output)", "OutputSetFromOptions", out->dir, out->dir, sizeof(out->dir), NULL));
   PetscCall(PetscOptionsReal("-sph_output_interval", "Time between snapshots [s] (0: first and last only; < 0: none; default 0.01)", "OutputSetFromOptions", out->interval, &out->interval, NULL));
@@ -54,42 +88,16 @@ PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Makes the Vecs and buffer for n local particles unless they already fit.
-static PetscErrorCode OutputSetUpVecs(Output *out, MPI_Comm comm, PetscInt n)
-{
-  int changed = n != out->nlocal;
-
-  PetscFunctionBeginUser;
-  // Vec creation is collective and fixes the global layout, so if any rank's count changed
-  // every rank rebuilds.
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &changed, 1, MPI_INT, MPI_LOR, comm));
-  if (!changed) PetscFunctionReturn(PETSC_SUCCESS);
-  for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) {
-    const ParticleFieldInfo *fi = &ParticleFieldList[k];
-    PetscCall(VecDestroy(&out->vecs[k]));
-    // No storage of its own: the swarm's array (or buf) is placed in at each write.
-    PetscCall(VecCreateMPIWithArray(comm, fi->bs, n * fi->bs, PETSC_DECIDE, NULL, &out->vecs[k]));
-    PetscCall(PetscObjectSetName((PetscObject)out->vecs[k], fi->name));
-  }
-  PetscCall(PetscFree(out->buf));
-  PetscCall(PetscMalloc1(n, &out->buf));
-  out->nlocal = n;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-template <class T>
-static void ToScalar(const void *a, PetscInt n, PetscScalar *s)
-{
-  for (PetscInt i = 0; i < n; i++) s[i] = (PetscScalar)((const T *)a)[i];
-}
-
 // Writes the fields marked `where` (FIELD_SNAPSHOT, FIELD_CHECKPOINT) of the local particles as
 // datasets of the open file.
-static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer, int where)
+static PetscErrorCode OutputWriteFields(DM sw, PetscViewer viewer, int where)
 {
-  const PetscInt n = out->nlocal;
+  MPI_Comm comm;
+  PetscInt n;
 
   PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) {
     const ParticleFieldInfo *fi = &ParticleFieldList[k];
     PetscInt                 bs;
@@ -102,24 +110,10 @@ static PetscErrorCode OutputWriteFields(Output *out, DM sw, PetscViewer viewer, 
     if (!used) continue;
     PetscCall(DMSwarmGetField(sw, fi->name, &bs, &type, &data));
     PetscCheck(bs == fi->bs, PETSC_COMM_SELF, PETSC_ERR_PLIB, "field %s has block size %" PetscInt_FMT ", output expects %" PetscInt_FMT, fi->name, bs, fi->bs);
-    switch (type) {
-    case PETSC_REAL:
-      PetscCall(VecPlaceArray(out->vecs[k], (const PetscScalar *)data));
-      break;
-    // Integers go out as doubles: exact below 2^53.
-    case PETSC_INT:
-      ToScalar<PetscInt>(data, n, out->buf);
-      PetscCall(VecPlaceArray(out->vecs[k], out->buf));
-      break;
-    case PETSC_INT64:
-      ToScalar<PetscInt64>(data, n, out->buf);
-      PetscCall(VecPlaceArray(out->vecs[k], out->buf));
-      break;
-    default:
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "field %s has a type output cannot write", fi->name);
-    }
-    PetscCall(VecView(out->vecs[k], viewer));
-    PetscCall(VecResetArray(out->vecs[k]));
+    static_assert(sizeof(PetscInt) == sizeof(int) && sizeof(PetscInt64) == sizeof(long long), "the HDF5 memory types below");
+    PetscCheck(type == PETSC_REAL || type == PETSC_INT || type == PETSC_INT64, PETSC_COMM_SELF, PETSC_ERR_SUP, "field %s has a type output cannot write", fi->name);
+    const hid_t mtype = type == PETSC_REAL ? H5T_NATIVE_DOUBLE : (type == PETSC_INT ? H5T_NATIVE_INT : H5T_NATIVE_LLONG);
+    PetscCall(WriteDataset(comm, viewer, fi->name, fi->bs, n, mtype, data));
     PetscCall(DMSwarmRestoreField(sw, fi->name, &bs, &type, &data));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -176,7 +170,7 @@ PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step)
 {
   MPI_Comm    comm;
   PetscMPIInt rank;
-  PetscInt    n, N;
+  PetscInt    N;
   PetscViewer viewer;
   char        name[PETSC_MAX_PATH_LEN];
   int         err = 0;
@@ -185,13 +179,11 @@ PetscErrorCode OutputWrite(Output *out, DM sw, PetscReal t, PetscInt step)
   PetscCall(PetscLogEventBegin(SPH_Output, sw, 0, 0, 0));
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(DMSwarmGetLocalSize(sw, &n));
   PetscCall(DMSwarmGetSize(sw, &N));
-  PetscCall(OutputSetUpVecs(out, comm, n));
 
   PetscCall(PetscSNPrintf(name, sizeof(name), "%s/particles_%06" PetscInt_FMT ".h5", out->dir, out->count));
   PetscCall(PetscViewerHDF5Open(comm, name, FILE_MODE_WRITE, &viewer));
-  PetscCall(OutputWriteFields(out, sw, viewer, FIELD_SNAPSHOT));
+  PetscCall(OutputWriteFields(sw, viewer, FIELD_SNAPSHOT));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "time", PETSC_REAL, &t));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "step", PETSC_INT, &step));
   PetscCall(PetscViewerDestroy(&viewer));
@@ -267,13 +259,10 @@ static PetscErrorCode ReadRootArray(MPI_Comm comm, PetscViewer viewer, const cha
 PetscErrorCode OutputCheckpointWrite(Output *out, DM sw, PetscViewer viewer)
 {
   MPI_Comm comm;
-  PetscInt n;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
-  PetscCall(DMSwarmGetLocalSize(sw, &n));
-  PetscCall(OutputSetUpVecs(out, comm, n));
-  PetscCall(OutputWriteFields(out, sw, viewer, FIELD_CHECKPOINT));
+  PetscCall(OutputWriteFields(sw, viewer, FIELD_CHECKPOINT));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "output_count", PETSC_INT, &out->count));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "output_next", PETSC_REAL, &out->next));
   std::vector<PetscReal> npts(out->npoints, out->npoints + out->count);
@@ -379,11 +368,8 @@ PetscErrorCode OutputClean(MPI_Comm comm, const Output *out)
 PetscErrorCode OutputDestroy(Output *out)
 {
   PetscFunctionBeginUser;
-  for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) PetscCall(VecDestroy(&out->vecs[k]));
-  PetscCall(PetscFree(out->buf));
   PetscCall(PetscFree(out->times));
   PetscCall(PetscFree(out->npoints));
-  out->cap    = 0;
-  out->nlocal = -1;
+  out->cap = 0;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

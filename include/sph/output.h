@@ -1,6 +1,7 @@
 #pragma once
-// Snapshots: one HDF5 file per output time (every field of every particle, written in
-// parallel through PetscViewerHDF5) and one XDMF file that lists them as a time series.
+// Snapshots: one HDF5 file per output time (every field of every particle, each rank's rows
+// written collectively into a file that PetscViewerHDF5 opens) and one XDMF file that lists
+// them as a time series.
 #include <petscviewer.h>
 #include "sph/state.h"
 
@@ -12,10 +13,6 @@ typedef struct {
   PetscInt   cap;                     // allocated entries of times/npoints
   PetscReal *times;                   // time of each snapshot
   PetscInt  *npoints;                 // global particle count of each snapshot
-  // Write buffers, kept between snapshots and rebuilt only when the local count changes.
-  Vec          vecs[SPH_FIELD_COUNT]; // one per particle field, without storage: the field's array is placed in
-  PetscScalar *buf;     // an integer field converted to scalars
-  PetscInt     nlocal;  // local particle count vecs and buf were made for (-1: none yet)
 } Output;
 
 // Reads the options, creates the folder (and its parents) and checks it can be written.
