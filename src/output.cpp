@@ -44,7 +44,7 @@ static PetscErrorCode WriteDataset(MPI_Comm comm, PetscViewer viewer, const char
   if (!err) err = n > 0 ? H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL) : H5Sselect_none(fspace);
   if (!err && n == 0) err = H5Sselect_none(mspace);
   if (!err) err = H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  if (!err) err = H5Dwrite(dset, mtype, mspace, fspace, xfer, data);
+  if (!err && N > 0) err = H5Dwrite(dset, mtype, mspace, fspace, xfer, data); // an empty dataset has no storage to write to
   if (xfer >= 0) H5Pclose(xfer);
   if (dset >= 0) H5Dclose(dset);
   if (mspace >= 0) H5Sclose(mspace);
