@@ -63,10 +63,10 @@ sph_validation_check(floating_capsize_check floating_capsize ${SPH_FLOATING} rol
 # it the water's particles, near a lattice, hold a small static shear load, and the box stops
 # short by up to 2.5 % (docs/validation.md, Floating bodies), a property of the SPH water, not
 # of the body's dynamics that these tests check.
-set(HEAVE_CASE -sph_dim 2 -sph_dp 0.02 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true -tank_box 0,0,1.6,0.8
-  -box_shape box -box_kind wall -box_motion floating -box_density 500 -water_shape box -water_kind fluid
+set(HEAVE_CASE -sph_dim 2 -sph_objects tank,box,water -tank_shape box -tank_kind wall -tank_hollow true -tank_box 0,0,1.6,0.8
+  -box_shape box -box_kind wall -box_motion floating -water_shape box -water_kind fluid
   -sph_damping_zone 0.8,0,1.6,0 -sph_damping_rate 5 -sph_probe_interval 0.01 -sph_output_interval 0 -sph_gauge_height 0.1,0.7)
-sph_validation_run(floating_held_run 1 floating_held ${HEAVE_CASE} -box_box 0.3,0.2,0.5,0.6 -water_box 0,0,1.6,0.425 -box_fix x,z,ry
+sph_validation_run(floating_held_run 1 floating_held ${HEAVE_CASE} -sph_dp 0.02 -box_density 500 -box_box 0.3,0.2,0.5,0.6 -water_box 0,0,1.6,0.425 -box_fix x,z,ry
   -ts_max_time 1.5 -sph_output_dir floating_held)
 sph_validation_check(floating_held_buoyancy floating_held ${SPH_FLOATING} buoyancy floating_held/body_box.csv floating_held/gauge_height.csv
   --width 0.2 --bottom 0.2 --window 1,1.5)
@@ -79,14 +79,15 @@ foreach(dp 0.02 0.0333333333333)
     set(name floating_released${tag}_${rho})
     if(rho EQUAL 500) # released 20 % of the draft above equilibrium
       set(box 0.3,0.24,0.5,0.64)
+      set(ratio 0.5)
     else() # 12.5 %
       set(box 0.3,0.12,0.5,0.52)
+      set(ratio 0.8)
     endif()
-    math(EXPR ratio "${rho} * 10 / 1000")
     sph_validation_run(${name}_run 1 ${name} ${HEAVE_CASE} -sph_dp ${dp} -box_density ${rho} -box_box ${box} -water_box 0,0,1.6,0.4
       -box_fix x,ry -sph_shifting 2 -ts_max_time 3 -sph_output_dir ${name})
     sph_validation_check(${name}_draft ${name} ${SPH_FLOATING} draft ${name}/body_box.csv ${name}/gauge_height.csv
-      --height 0.4 --ratio 0.${ratio} --window 2,3)
+      --height 0.4 --ratio ${ratio} --window 2,3)
   endforeach()
 endforeach()
 # Heave decay in 2D: a circle of radius R = 0.15 m (15 dp across), density 500 (it floats half
