@@ -317,7 +317,7 @@ static PetscErrorCode WriteRows(Bodies *bo)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const RhsWork *w, const CellList *cl, PetscReal t)
+PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const Halo *halo, const RhsWork *w, const CellList *cl, PetscReal t)
 {
   enum { NB = 12 };
   std::vector<PetscReal> &mine = bo->work->mine;
@@ -330,12 +330,13 @@ PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const RhsWork *w, con
     const PetscInt i = cl->order[s];
     if (i >= st->n || w->kind[s] != KIND_FLOATING) continue;
     // Fluid, walls and other bodies push a body; its own particles do not.
-    const auto pulls = [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]) || (KindIsWall(w->kind[t]) && w->group[t] != w->group[s]); };
+    const auto group = [&](NeighbourIndex t) { const PetscInt j = cl->order[t]; return j < st->n ? st->group[j] : halo->group[j - st->n]; };
+    const auto pulls = [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]) || (KindIsWall(w->kind[t]) && group(t) != st->group[i]); };
     PetscReal  fp[3], fv[3], x[3] = {cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
     if (!RhsWallForce(bo->ph, w, cl, s, pulls, fp, fv)) continue;
     const PetscInt k = bo->of_group[st->group[i]];
     DomainNearestImage(bo->dom, bo->body[k].rm.X, x);
-    const PetscReal m = w->m[s], r[8] = {(PetscReal)k, (PetscReal)st->gid[i], m * (fp[0] + fv[0]), m * (fp[1] + fv[1]), m * (fp[2] + fv[2]), x[0], x[1], x[2]};
+    const PetscReal m = st->m[i], r[8] = {(PetscReal)k, (PetscReal)st->gid[i], m * (fp[0] + fv[0]), m * (fp[1] + fv[1]), m * (fp[2] + fv[2]), x[0], x[1], x[2]};
     mine.insert(mine.end(), r, r + 8);
   }
   PetscCall(OrderedGatherRun(st->comm, mine, 8, &bo->work->gather));

@@ -143,7 +143,7 @@ static PetscReal Solve4(PetscReal A[4][4], PetscReal b[4], PetscReal y[4])
   return det;
 }
 
-BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b)
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal V[], const KindCode kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b)
 {
   const Kernel   *k     = &ph->kernel;
   const PetscReal xg[3] = {xb[0] + off[0], xb[1] + off[1], xb[2] + off[2]};
@@ -153,12 +153,12 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
   for (PetscInt q = 0; q < n; q++) {
     const PetscInt t = nb[q];
     if (!KindFluidSide(kind[t])) continue;
-    const PetscReal e[3] = {dx[q], dy[q], dz[q]}, r = std::sqrt(r2[q]), W = KernelW(k, r), F = KernelF(k, r), Vt = m[t] / rho[t];
+    const PetscReal e[3] = {dx[q], dy[q], dz[q]}, r = std::sqrt(r2[q]), W = KernelW(k, r), F = KernelF(k, r), Vt = V[t];
     const PetscReal row[4] = {W, F * e[0], F * e[1], F * e[2]}; // W and grad_g W
     for (PetscInt i = 0; i < 4; i++) {
       A[i][0] += Vt * row[i];
       for (PetscInt j = 0; j < 3; j++) A[i][j + 1] += Vt * row[i] * e[j];
-      b[i] += m[t] * row[i];
+      b[i] += Vt * rho[t] * row[i];
     }
     nfluid++;
   }
@@ -189,7 +189,7 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
   for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
 }
 
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], const NeighbourLists *lists)
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], const PetscReal own_m[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const KindCode kind[], const NeighbourLists *lists)
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
   PetscInt64      nfit[3] = {0, 0, 0};
@@ -200,27 +200,28 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
   CellListFlagCells(cl, bnd->fluid_cell, [&](PetscInt s) { return KindFluidSide(kind[s]); });
   // Owned particles' values, read by the pair loop through the sorted arrays. Each wall's fit
   // reads only fluid densities: no order dependence.
-#pragma omp parallel for schedule(dynamic, 16) reduction(+ : nfit[:3])
-  for (PetscInt s = 0; s < cl->np; s++) {
-    const PetscInt i = cl->order[s];
-    if (i >= nown) continue;
-    bnd->rho[i]    = rho[s];
-    bnd->fitted[i] = PETSC_FALSE;
-    if (!KindIsWall(kind[s])) continue;
-    const PetscReal *off0 = &bnd->offset[3 * i];
-    PetscReal        off[3];
-    if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cl->cellof[i])) continue; // no fluid reaches it
-    BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
-    NeighbourIndex *nb;
-    PetscReal      *dx, *dy, *dz, *r2, rb;
-    NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);
-    const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, m, kind, &cl->xs[3 * s], off, nb, dx, dy, dz, r2, &rb);
-    nfit[fit]++;
-    if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
-      bnd->rho[i]    = rb;
-      bnd->fitted[i] = PETSC_TRUE;
-    } // else its own density, by the continuity equation
-  }
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : nfit[:3])
+  for (PetscInt cell = 0; cell < cl->ncell; cell++)
+    for (PetscInt s = cl->start[cell]; s < cl->start[cell + 1]; s++) {
+      const PetscInt i = cl->order[s];
+      if (i >= nown) continue;
+      bnd->rho[i]    = rho[s];
+      bnd->fitted[i] = false;
+      if (!KindIsWall(kind[s])) continue;
+      const PetscReal *off0 = &bnd->offset[3 * i];
+      PetscReal        off[3];
+      if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cell)) continue; // no fluid reaches it
+      BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
+      NeighbourIndex *nb;
+      PetscReal      *dx, *dy, *dz, *r2, rb;
+      NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);
+      const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, V, kind, &cl->xs[3 * s], off, nb, dx, dy, dz, r2, &rb);
+      nfit[fit]++;
+      if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
+        bnd->rho[i]    = rb;
+        bnd->fitted[i] = true;
+      } // else its own density, by the continuity equation
+    }
   for (PetscInt f = 0; f < 3; f++) bnd->nfit[f] += nfit[f];
   // Ghost walls get their owner's value: a ghost node may need fluid beyond this rank's halo.
   PetscCall(PetscSFBcastBegin(halo->sf, MPIU_REAL, bnd->rho, bnd->rho_ghost, MPI_REPLACE));
@@ -228,7 +229,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
   for (PetscInt s = 0; s < cl->np; s++) {
     if (!KindIsWall(kind[s])) continue;
     const PetscInt i = cl->order[s];
-    PairParticleSetEOS(ph, s, i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown], m, rho, c, P, V);
+    PairParticleSetEOS(ph, s, i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown], i < nown ? own_m[i] : halo->m[i - nown], false, rho, c, P, V);
   }
   PetscCall(PetscLogEventEnd(SPH_Boundary, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

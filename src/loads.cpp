@@ -50,7 +50,7 @@ static void ForceRecords(const Loads *ld, Rhs *rhs, const State *st, const CellL
     if (i >= st->n || ld->of_group[st->group[i]] < 0) continue;
     PetscReal fp[3], fv[3];
     if (!RhsWallForce(rhs->ph, w, cl, s, [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]); }, fp, fv)) continue;
-    const PetscReal m = w->m[s], r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], m * fp[0], m * fp[1], m * fp[2], m * fv[0], m * fv[1], m * fv[2], cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
+    const PetscReal m = st->m[i], r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], m * fp[0], m * fp[1], m * fp[2], m * fv[0], m * fv[1], m * fv[2], cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
     rec.insert(rec.end(), r, r + 11);
   }
 }

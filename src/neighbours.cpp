@@ -24,7 +24,19 @@ PetscErrorCode CellListDestroy(CellList *cl)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree(cl->start));
-  PetscCall(PetscFree3(cl->order, cl->cellof, cl->xs));
+  PetscCall(PetscFree2(cl->order, cl->xs));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode CellListReserve(CellList *cl, PetscInt np)
+{
+  PetscFunctionBeginUser;
+  PetscInt cap = cl->cap;
+  if (StateGrow(np, &cap)) {
+    PetscCall(PetscFree2(cl->order, cl->xs));
+    cl->cap = cap;
+    PetscCall(PetscMalloc2(cl->cap, &cl->order, 3 * cl->cap, &cl->xs));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -34,17 +46,14 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SPH_Neighbours, 0, 0, 0, 0));
-  PetscInt cap = cl->cap;
-  if (StateGrow(np, &cap)) {
-    PetscCall(PetscFree3(cl->order, cl->cellof, cl->xs));
-    cl->cap = cap;
-    PetscCall(PetscMalloc3(cl->cap, &cl->order, cl->cap, &cl->cellof, 3 * cl->cap, &cl->xs));
-  }
+  PetscCall(CellListReserve(cl, np));
   cl->np = np;
   PetscCall(PetscArrayzero(cl->start, cl->ncell + 1));
   // Counting sort by cell, particles clamped to the local grid; threads scatter in any order,
-  // then each cell is ordered by (global id, input index), which fixes the result.
-  PetscInt *start = cl->start, *cellof = cl->cellof, *order = cl->order;
+  // then each cell is ordered by (global id, input index), which fixes the result. Each
+  // particle's cell is held in the positions' array until the positions are copied in.
+  static_assert(sizeof(PetscInt) <= 3 * sizeof(PetscReal), "a cell index fits in a particle's positions");
+  PetscInt *start = cl->start, *cellof = (PetscInt *)cl->xs, *order = cl->order;
 #pragma omp parallel for schedule(static)
   for (PetscInt i = 0; i < np; i++) {
     const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;

@@ -36,7 +36,7 @@ static PetscErrorCode ForEachDataset(int where, Visit visit)
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) {
     const ParticleFieldInfo *fi = &ParticleFieldList[k];
     if (fi->flags & where)
-      if (PetscErrorCode e = visit(Dataset{fi->name, fi->name, fi->bs, 0, fi->bs, fi->flags}, k)) return e;
+      if (PetscErrorCode e = visit(Dataset{fi->name, fi->field, fi->bs, 0, fi->bs, fi->flags}, k)) return e;
   }
   return PETSC_SUCCESS;
 }

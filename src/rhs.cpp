@@ -39,8 +39,7 @@ PetscErrorCode RhsDestroy(Rhs *rhs)
   RhsWork *w = &rhs->work;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscFree5(w->v, w->rho, w->c, w->m, w->kind));
-  PetscCall(PetscFree4(w->P, w->V, w->flows, w->group));
+  PetscCall(PetscFree6(w->v, w->rho, w->c, w->P, w->V, w->kind));
   PetscCall(PetscFree(w->active));
   PetscCall(NeighbourListsDestroy(&w->lists));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -51,11 +50,9 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   PetscFunctionBeginUser;
   PetscInt cap = w->cap;
   if (StateGrow(n, &cap)) {
-    PetscCall(PetscFree5(w->v, w->rho, w->c, w->m, w->kind));
-    PetscCall(PetscFree4(w->P, w->V, w->flows, w->group));
+    PetscCall(PetscFree6(w->v, w->rho, w->c, w->P, w->V, w->kind));
     w->cap = cap;
-    PetscCall(PetscMalloc5(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->c, w->cap, &w->m, w->cap, &w->kind));
-    PetscCall(PetscMalloc4(w->cap, &w->P, w->cap, &w->V, w->cap, &w->flows, w->cap, &w->group));
+    PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->c, w->cap, &w->P, w->cap, &w->V, w->cap, &w->kind));
   }
   if (ncell > w->ncell_cap) { // a rebalance may give the rank a larger cell grid
     PetscCall(PetscFree(w->active));
@@ -91,7 +88,7 @@ PetscErrorCode RhsApplyMotion(const Rhs *rhs, State *st, PetscReal t)
 }
 
 // Keeps the neighbours that are not fixed walls, in order.
-static inline PetscInt DropWalls(const PetscInt kind[], PetscInt n, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
+static inline PetscInt DropWalls(const KindCode kind[], PetscInt n, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   PetscInt m = 0;
   for (PetscInt q = 0; q < n; q++) {
@@ -114,9 +111,9 @@ __attribute__((always_inline)) static inline void PairAdd(const Physics *ph, con
   const NeighbourIndex t = nb[q];
   const PetscReal dx[3] = {bx[q], by[q], bz[q]};
   const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-  const PairParticle a = {w->rho[s], p_s, w->c[s], w->m[s], w->P[s], w->V[s]}, b = {w->rho[t], 0.0, w->c[t], w->m[t], w->P[t], w->V[t]}; // b's pressure acts through P
+  const PairParticle a = {w->rho[s], p_s, std::fabs(w->c[s]), 0.0, w->P[s], w->V[s]}, b = {w->rho[t], 0.0, std::fabs(w->c[t]), w->V[t] * w->rho[t], w->P[t], w->V[t]}; // b's pressure acts through P; a's mass is not used
   PairSum            one = {0, {0, 0, 0}, {0, 0, 0}, 0, {0, 0, 0}, {0, 0, 0}, 0};
-  PairInteractionOf<K, Series, Opt>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & (w->flows[t] != 0.0)), &one);
+  PairInteractionOf<K, Series, Opt>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & (w->c[t] > 0)), &one);
   drho += one.drho;
   a0 += one.acc[0];
   a1 += one.acc[1];
@@ -189,11 +186,8 @@ static void Gather(Rhs *rhs, const State *st, const Halo *halo, const CellList *
     const PetscInt   i  = cl->order[s];
     const PetscReal *ui = i < nown ? &u[STATE_DOF * i] : &halo->state[STATE_DOF * (i - nown)];
     for (PetscInt d = 0; d < 3; d++) w->v[3 * s + d] = ui[STATE_V + d];
-    w->m[s] = i < nown ? st->m[i] : halo->m[i - nown];
-    PairParticleSetEOS(rhs->ph, s, ui[STATE_RHO], w->m, w->rho, w->c, w->P, w->V);
-    w->kind[s]  = i < nown ? st->kind[i] : halo->kind[i - nown];
-    w->group[s] = i < nown ? st->group[i] : halo->group[i - nown];
-    w->flows[s] = KindFlows(w->kind[s]);
+    w->kind[s]  = (KindCode)(i < nown ? st->kind[i] : halo->kind[i - nown]);
+    PairParticleSetEOS(rhs->ph, s, ui[STATE_RHO], i < nown ? st->m[i] : halo->m[i - nown], KindFlows(w->kind[s]), w->rho, w->c, w->P, w->V);
   }
 }
 
@@ -204,7 +198,7 @@ static inline PetscReal FinishParticle(const Rhs *rhs, const State *st, const Ce
   const RhsWork  *w     = &rhs->work;
   const Physics  *ph    = rhs->ph;
   const PetscInt  kindi = w->kind[s];
-  const bool      fluid = w->flows[s] != 0.0;
+  const bool      fluid = RhsFlows(w, s);
   const PetscReal *xs   = &cl->xs[3 * s];
   // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h)
   // and walls whose density mdbc sets (boundary.h).
@@ -253,12 +247,12 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
         PetscInt n = CellListNeighbours(cl, s, c, ph->kernel.support2, nb, bx, by, bz, br2);
         if (KindIsFixedWall(kindi)) n = DropWalls(w->kind, n, nb, bx, by, bz, br2); // fixed walls: no relative motion
         np += n;
-        NeighbourSumOf(ph, w, s, w->flows[s] != 0.0, n, nb, bx, by, bz, br2, &sum);
+        NeighbourSumOf(ph, w, s, RhsFlows(w, s), n, nb, bx, by, bz, br2, &sum);
       }
       amax  = PetscMax(amax, FinishParticle(rhs, st, cl, i, s, t, sum, &f[STATE_DOF * i]));
-      cmax  = PetscMax(cmax, w->c[s]);
+      cmax  = PetscMax(cmax, std::fabs(w->c[s]));
       mumax = PetscMax(mumax, sum.mu_max);
-      if (w->flows[s] != 0.0) vmax = PetscMax(vmax, w->v[3 * s] * w->v[3 * s] + w->v[3 * s + 1] * w->v[3 * s + 1] + w->v[3 * s + 2] * w->v[3 * s + 2]);
+      if (RhsFlows(w, s)) vmax = PetscMax(vmax, w->v[3 * s] * w->v[3 * s] + w->v[3 * s + 1] * w->v[3 * s + 1] + w->v[3 * s + 2] * w->v[3 * s + 2]);
     }
   }
   *mx     = RhsMaxima{amax, cmax, mumax, std::sqrt(vmax)};
@@ -290,9 +284,9 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   CellListFlagCells(cl, w->active, [&](PetscInt s) { return !KindIsFixedWall(w->kind[s]); });
   PetscCall(NeighbourListsReserve(&w->lists, CellListMaxCandidates(cl)));
   PetscCall(BodiesKinematics(rhs->bodies, st, u)); // before the walls' densities: mdbc turns the bodies' ghost nodes
-  PetscCall(BoundaryApply(rhs->bnd, rhs->ph, rhs->laws, rhs->dom, cl, halo, st->n, st->group, st->x0, t, w->rho, w->c, w->P, w->V, w->m, w->kind, &w->lists));
+  PetscCall(BoundaryApply(rhs->bnd, rhs->ph, rhs->laws, rhs->dom, cl, halo, st->n, st->group, st->x0, st->m, t, w->rho, w->c, w->P, w->V, w->kind, &w->lists));
   PairLoop(rhs, st, cl, t, f, &mx, &npairs);
-  PetscCall(BodiesDynamics(rhs->bodies, st, w, cl, t));
+  PetscCall(BodiesDynamics(rhs->bodies, st, halo, w, cl, t));
   BodiesRates(rhs->bodies, st, f);
   rhs->max.amax  = PetscMax(rhs->max.amax, mx.amax);
   rhs->max.cmax  = PetscMax(rhs->max.cmax, mx.cmax);

@@ -306,17 +306,22 @@ static PetscErrorCode SimBalance(Sim *sim, PetscBool *rebalanced)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// Puts the owned particles in cell order (ties by global id), for locality in the RHS.
+// Puts the owned particles in cell order (ties by global id), for locality in the RHS; the sort
+// works in the cell list's arrays, which the next RHS evaluation fills anew.
 static PetscErrorCode SimSortByCell(Sim *sim)
 {
   ParticleFields f;
+  PetscInt64    *keys;
+  PetscInt      *perm;
 
   PetscFunctionBeginUser;
   PetscCall(StateReserve(&sim->st));
   PetscCall(ParticlesGetFields(sim->st.sw, &f));
-  for (PetscInt i = 0; i < f.n; i++) sim->st.keys[i] = DomainCellKey(&sim->dom, &f.u[STATE_DOF * i + STATE_X]);
+  PetscCall(CellListReserve(&sim->cl, f.n));
+  CellListScratch(&sim->cl, &keys, &perm);
+  for (PetscInt i = 0; i < f.n; i++) keys[i] = DomainCellKey(&sim->dom, &f.u[STATE_DOF * i + STATE_X]);
   PetscCall(ParticlesRestoreFields(sim->st.sw, &f));
-  PetscCall(StateSort(&sim->st));
+  PetscCall(StateSort(&sim->st, keys, perm));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#define SPH_FIELD_INFO(member, name, bs, ctype, ptype, flags) {name, bs, ptype, flags},
+#define SPH_FIELD_INFO(member, name, bs, ctype, ptype, flags) {name, SPH_FIELD_SWARM_NAME(name, flags), bs, ptype, flags},
 const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELDS(SPH_FIELD_INFO)};
 #undef SPH_FIELD_INFO
 const StatePart StateParts[STATE_PARTS] = {{FIELD_NAME_x, STATE_X, 3, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"velocity", STATE_V, 3, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"density", STATE_RHO, 1, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"pressure", STATE_RHO, 1, FIELD_SNAPSHOT | FIELD_EOS}};
@@ -35,9 +35,19 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw)
   PetscCall(DMSwarmSetType(*sw, DMSWARM_BASIC));
   PetscCall(DMSwarmInitializeFieldRegister(*sw));
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++)
-    if (FieldUsed(k, uses)) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, ParticleFieldList[k].bs, ParticleFieldList[k].type));
+    if (FieldUsed(k, uses) && !(ParticleFieldList[k].flags & FIELD_SWARM_PID)) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, ParticleFieldList[k].bs, ParticleFieldList[k].type));
   PetscCall(DMSwarmFinalizeFieldRegister(*sw));
   PetscCall(DMSwarmSetLocalSizes(*sw, 0, 1024));
+  for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) { // the swarm's own field must be what the list says
+    const ParticleFieldInfo *fi = &ParticleFieldList[k];
+    PetscInt                 bs;
+    PetscDataType            type;
+    void                    *data;
+    if (!(fi->flags & FIELD_SWARM_PID)) continue;
+    PetscCall(DMSwarmGetField(*sw, fi->field, &bs, &type, &data));
+    PetscCall(DMSwarmRestoreField(*sw, fi->field, &bs, &type, &data));
+    PetscCheck(bs == fi->bs && type == fi->type, comm, PETSC_ERR_SUP, "DMSwarm's field %s has %" PetscInt_FMT " components of type %s, field %s needs %" PetscInt_FMT " of type %s", fi->field, bs, PetscDataTypes[type], fi->name, fi->bs, PetscDataTypes[fi->type]);
+  }
   // The swarm remembers which fields it has: the mask itself is the container's pointer.
   PetscCall(PetscContainerCreate(comm, &c));
   PetscCall(PetscContainerSetPointer(c, (void *)(intptr_t)uses));
@@ -85,7 +95,7 @@ PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f)
   PetscCall(DMSwarmGetLocalSize(sw, &f->n));
 #define SPH_FIELD_GET(member, name, bs, ctype, ptype, flags) \
   f->member = NULL; \
-  if (FieldUsed(FIELD_INDEX_##member, uses)) PetscCall(DMSwarmGetField(sw, name, NULL, NULL, (void **)&f->member));
+  if (FieldUsed(FIELD_INDEX_##member, uses)) PetscCall(DMSwarmGetField(sw, SPH_FIELD_SWARM_NAME(name, flags), NULL, NULL, (void **)&f->member));
   SPH_PARTICLE_FIELDS(SPH_FIELD_GET)
 #undef SPH_FIELD_GET
   PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
@@ -96,7 +106,7 @@ PetscErrorCode ParticlesRestoreFields(DM sw, ParticleFields *f)
 {
   PetscFunctionBeginUser;
 #define SPH_FIELD_RESTORE(member, name, bs, ctype, ptype, flags) \
-  if (f->member) PetscCall(DMSwarmRestoreField(sw, name, NULL, NULL, (void **)&f->member));
+  if (f->member) PetscCall(DMSwarmRestoreField(sw, SPH_FIELD_SWARM_NAME(name, flags), NULL, NULL, (void **)&f->member));
   SPH_PARTICLE_FIELDS(SPH_FIELD_RESTORE)
 #undef SPH_FIELD_RESTORE
   PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&f->rank));
@@ -126,7 +136,6 @@ static PetscErrorCode StateFree(State *st)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree(st->xref));
-  PetscCall(PetscFree2(st->perm, st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -149,7 +158,6 @@ PetscErrorCode StateReserve(State *st)
   const PetscInt cap = st->cap;
   PetscCall(StateFree(st));
   PetscCall(PetscMalloc1(3 * cap, &st->xref));
-  PetscCall(PetscMalloc2(cap, &st->perm, cap, &st->keys));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -165,20 +173,20 @@ static void PermuteArray(T *a, PetscInt n, PetscInt bs, const PetscInt perm[], v
   }
 }
 
-PetscErrorCode StateSort(State *st)
+PetscErrorCode StateSort(State *st, PetscInt64 keys[], PetscInt perm[])
 {
   ParticleFields f;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetFields(st->sw, &f));
-  for (PetscInt i = 0; i < f.n; i++) st->perm[i] = i;
-  const PetscInt64 *key = st->keys, *gid = f.gid;
-  std::sort(st->perm, st->perm + f.n, [&](PetscInt a, PetscInt b) { return key[a] != key[b] ? key[a] < key[b] : gid[a] < gid[b]; });
+  for (PetscInt i = 0; i < f.n; i++) perm[i] = i;
+  const PetscInt64 *gid = f.gid;
+  std::sort(perm, perm + f.n, [&](PetscInt a, PetscInt b) { return keys[a] != keys[b] ? keys[a] < keys[b] : gid[a] < gid[b]; });
 #define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) \
-  if (f.member) PermuteArray(f.member, f.n, bs, st->perm, st->keys);
+  if (f.member) PermuteArray(f.member, f.n, bs, perm, keys);
   SPH_PARTICLE_FIELDS(SPH_FIELD_PERMUTE)
 #undef SPH_FIELD_PERMUTE
-  PermuteArray(f.rank, f.n, 1, st->perm, st->keys); // the keys are spent from here on
+  PermuteArray(f.rank, f.n, 1, perm, keys); // the keys are spent from here on
   PetscCall(ParticlesRestoreFields(st->sw, &f));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -33,12 +33,12 @@ struct Cloud {
 
 // Sorted arrays and candidate lists for BoundaryExtrapolate.
 struct Sorted {
-  std::vector<PetscReal>      rho, m, dx, dy, dz, r2;
-  std::vector<PetscInt>       kind;
+  std::vector<PetscReal>      rho, V, dx, dy, dz, r2; // V = m/rho
+  std::vector<KindCode>       kind;
   std::vector<NeighbourIndex> nb;
 };
 
-// The cloud binned; its rho, m and kind in the cell list's order, room for the candidates.
+// The cloud binned; its rho, m/rho and kind in the cell list's order, room for the candidates.
 static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, Sorted &o)
 {
   PetscFunctionBeginUser;
@@ -50,22 +50,22 @@ static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, Sorte
   o.dy.resize(nc);
   o.dz.resize(nc);
   o.r2.resize(nc);
-  std::vector<PetscReal> &rho = o.rho, &m = o.m;
-  std::vector<PetscInt>  &kind = o.kind;
+  std::vector<PetscReal> &rho = o.rho, &V = o.V;
+  std::vector<KindCode>  &kind = o.kind;
   rho.resize(n);
-  m.resize(n);
+  V.resize(n);
   kind.resize(n);
   for (PetscInt s = 0; s < n; s++) {
     rho[s]  = c.rho[cl->order[s]];
-    m[s]    = c.m[cl->order[s]];
-    kind[s] = c.kind[cl->order[s]];
+    V[s]    = c.m[cl->order[s]] / rho[s];
+    kind[s] = (KindCode)c.kind[cl->order[s]];
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 static BoundaryFit Extrapolate(const Physics *ph, const CellList *cl, const Domain *dom, Sorted &o, const PetscReal xb[3], const PetscReal off[3], PetscReal *rho_b)
 {
-  return BoundaryExtrapolate(ph, cl, dom, o.rho.data(), o.m.data(), o.kind.data(), xb, off, o.nb.data(), o.dx.data(), o.dy.data(), o.dz.data(), o.r2.data(), rho_b);
+  return BoundaryExtrapolate(ph, cl, dom, o.rho.data(), o.V.data(), o.kind.data(), xb, off, o.nb.data(), o.dx.data(), o.dy.data(), o.dz.data(), o.r2.data(), rho_b);
 }
 
 int main(int argc, char **argv)

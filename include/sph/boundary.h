@@ -41,9 +41,9 @@ typedef struct {
   const PetscReal *offset; // owned particles' ghost-node offsets at t = 0, 3 each: the swarm's array, as State's (state.h)
   PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
   PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
-  PetscBool   *fitted;    // owned particles: a wall whose density the pass set (not integrated)
+  bool        *fitted;    // owned particles: a wall whose density the pass set (not integrated)
   PetscInt     cell_cap;
-  PetscBool   *fluid_cell; // per local cell of the cell list: holds a fluid-side particle
+  bool        *fluid_cell; // per local cell of the cell list (a byte each): holds a fluid-side particle
   PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
 } Boundary;
 
@@ -67,19 +67,19 @@ PetscErrorCode BoundaryGhostNodeBox(const Boundary *bnd, DM sw, PetscReal suppor
 // for the owned particles, nghost ghosts and ncell cells of the cell list.
 PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt ncell);
 // The extrapolated density at wall point xb with ghost node xb + off, from the particles of
-// cell list cl (sorted order: rho, m, kind; fluid, inlet and outlet ones count). nb, dx, dy,
-// dz, r2: room for CellListMaxCandidates(cl) each.
-BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal m[], const PetscInt kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b);
+// cell list cl (sorted order: rho, V = m/rho, kind; fluid, inlet and outlet ones count). nb,
+// dx, dy, dz, r2: room for CellListMaxCandidates(cl) each.
+BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Domain *dom, const PetscReal rho[], const PetscReal V[], const KindCode kind[], const PetscReal xb[3], const PetscReal off[3], NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[], PetscReal *rho_b);
 // The ghost-node offset at time t of the wall particle at x0 at t = 0 with offset off0 then,
 // under motion mo: turned with a rotation, unchanged by a translation.
 void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3]);
 // mdbc (else nothing): the walls' rho, p, c and P = p/rho^2, V = m/rho (PairParticle) in the
 // cell-ordered arrays of the RHS, owned ones with a fluid particle within a support
 // extrapolated (the others' pressure acts on no fluid), ghost ones from their owners.
-// own_group, own_x0: the owned particles' group and position at t = 0 (moving walls: their
-// offset turns with their group's law in laws at time t). lists: the RHS's per-thread lists, with room for
-// CellListMaxCandidates(cl).
-PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const PetscReal m[], const PetscInt kind[], const NeighbourLists *lists);
+// own_group, own_x0, own_m: the owned particles' group, position at t = 0 (moving walls: their
+// offset turns with their group's law in laws at time t) and mass (the ghosts' are the halo's).
+// lists: the RHS's per-thread lists, with room for CellListMaxCandidates(cl).
+PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], const PetscReal own_m[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const KindCode kind[], const NeighbourLists *lists);
 // Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
 static inline bool BoundaryFitted(const Boundary *bnd, PetscInt i)
 {

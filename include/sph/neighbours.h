@@ -4,6 +4,7 @@
 // neighbours lie within `reach` = split sub-cells along each axis: smaller sub-cells mean fewer
 // candidates per particle. Within a sub-cell particles are ordered by global id, so every
 // particle sees its neighbours in the same order on any number of ranks.
+#include <algorithm>
 #include <cmath>
 #include "sph/domain.h"
 #ifdef _OPENMP
@@ -18,16 +19,33 @@ typedef struct {
   PetscInt   np, cap;     // particles binned, allocated
   PetscInt  *start;       // ncell+1: particles of cell c are sorted positions start[c] .. start[c+1]-1
   PetscInt  *order;       // sorted position -> input index (owned first, then ghosts)
-  PetscInt  *cellof;      // input index -> local cell
   PetscReal *xs;          // positions in sorted order, 3 per particle
 } CellList;
 
 // layers: DMDA cell layers added around this rank's cells (they must cover the halo width).
 PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, PetscInt split, CellList *cl);
 PetscErrorCode CellListDestroy(CellList *cl);
+// Room for np particles (the arrays grow rarely, as the state's).
+PetscErrorCode CellListReserve(CellList *cl, PetscInt np);
+// The list's arrays lent as n 64-bit and n PetscInt of work (n <= cap, CellListReserve): what
+// they hold is needed only from a build to the end of the RHS evaluation that made it, so a
+// rebuild can use them until the next build.
+static inline void CellListScratch(CellList *cl, PetscInt64 **wide, PetscInt **ints)
+{
+  static_assert(sizeof(PetscInt64) <= 3 * sizeof(PetscReal), "a 64-bit item fits in a particle's positions");
+  *wide = (PetscInt64 *)cl->xs;
+  *ints = cl->order;
+  cl->np = 0; // the list is spent
+}
 // Bins n particles; x(i) = xa + i*stride for i < na, xb + (i-na)*stride after; gid likewise.
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
                              PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride);
+
+// The local cell of sorted position s (< np): the one whose range holds it.
+static inline PetscInt CellListCellOfSorted(const CellList *cl, PetscInt s)
+{
+  return (PetscInt)(std::upper_bound(cl->start, cl->start + cl->ncell + 1, s) - cl->start) - 1;
+}
 
 // The local sub-cell of point x, as CellListBuild bins a particle there: clamped to the global
 // grid (as DomainCellIndex; not along a periodic direction), then to the local one.
@@ -113,7 +131,7 @@ static inline PetscInt CellListMaxCandidates(const CellList *cl)
 }
 
 // Whether a cell within the neighbour reach of local cell c is flagged (flag: one per local cell).
-static inline bool CellListAnyNear(const CellList *cl, const PetscBool flag[], PetscInt c)
+static inline bool CellListAnyNear(const CellList *cl, const bool flag[], PetscInt c)
 {
   const PetscInt ci = c % cl->n[0], cj = (c / cl->n[0]) % cl->n[1], ck = c / (cl->n[0] * cl->n[1]), R = cl->reach;
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
@@ -125,12 +143,12 @@ static inline bool CellListAnyNear(const CellList *cl, const PetscBool flag[], P
 
 // Flags each local cell that holds a particle (sorted position s) for which pred(s) holds.
 template <class Pred>
-static inline void CellListFlagCells(const CellList *cl, PetscBool flag[], Pred &&pred)
+static inline void CellListFlagCells(const CellList *cl, bool flag[], Pred &&pred)
 {
 #pragma omp parallel for schedule(static)
   for (PetscInt c = 0; c < cl->ncell; c++) {
-    flag[c] = PETSC_FALSE;
-    for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !flag[c]; s++) flag[c] = (PetscBool)pred(s);
+    flag[c] = false;
+    for (PetscInt s = cl->start[c]; s < cl->start[c + 1] && !flag[c]; s++) flag[c] = pred(s);
   }
 }
 

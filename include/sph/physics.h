@@ -162,14 +162,17 @@ static inline PairParticle PairParticleOf(PetscReal rho, PetscReal p, PetscReal 
   return {rho, p, c, m, p / (rho * rho), m / rho};
 }
 
-// Sorted position s of the RHS's arrays at density rho: rho, and c by the EOS, P and V (m[s]
-// given). The pressure is not kept: PhysicsPressure gives it from rho where a particle's own is needed.
-static inline void PairParticleSetEOS(const Physics *ph, PetscInt s, PetscReal rho_s, const PetscReal m[], PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[])
+// Sorted position s of the RHS's arrays for a particle of mass m_s at density rho_s: rho, and
+// c by the EOS (negated where the particle does not flow: the RHS's fluid mask), P and V. The
+// pressure is not kept: PhysicsPressure gives it from rho where a particle's own is needed, and
+// the mass is V rho.
+static inline void PairParticleSetEOS(const Physics *ph, PetscInt s, PetscReal rho_s, PetscReal m_s, bool flows, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[])
 {
-  PetscReal p_s;
+  PetscReal p_s, c_s;
   rho[s] = rho_s;
-  PhysicsEOS(ph, rho_s, &p_s, &c[s]);
-  const PairParticle a = PairParticleOf(rho_s, p_s, c[s], m[s]);
+  PhysicsEOS(ph, rho_s, &p_s, &c_s);
+  c[s]                 = flows ? c_s : -c_s;
+  const PairParticle a = PairParticleOf(rho_s, p_s, c_s, m_s);
   P[s]                 = a.P;
   V[s]                 = a.V;
 }

@@ -8,20 +8,23 @@
 // Per-particle arrays in cell-sorted order (owned + ghosts), refilled in each evaluation.
 typedef struct {
   PetscInt   cap;
-  PetscReal *v, *rho, *c, *m;
-  PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle)
-  PetscReal *flows;     // 1 where KindFlows, else 0: a double, so that the pair loop gathers it
-                        // as it gathers the rest (AVX2 emulated gathers take one width)
-  PetscInt  *kind, *group;
-  PetscBool *active;    // per local cell: holds a particle that is not a fixed wall
+  PetscReal *v, *rho;
+  PetscReal *c;         // the speed of sound, negative for a particle that does not flow (KindFlows):
+                        // the pair loop's fluid-pair mask comes with a value it gathers anyway
+  PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle); the mass is V rho
+  KindCode  *kind;
+  bool      *active;    // per local cell (a byte: there are more cells than particles): holds a particle that is not a fixed wall
   PetscInt   ncell_cap; // cells active has room for
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
 } RhsWork;
 
+// Whether the particle at sorted position s flows (KindFlows), from the sign of its c.
+static inline bool RhsFlows(const RhsWork *w, PetscInt s) { return w->c[s] > 0; }
+
 // The pair arrays of the RHS at sorted position s, the pressure by the EOS.
 static inline PairParticle RhsPairParticle(const Physics *ph, const RhsWork *w, PetscInt s)
 {
-  return PairParticle{w->rho[s], PhysicsPressure(ph, w->rho[s]), w->c[s], w->m[s], w->P[s], w->V[s]};
+  return PairParticle{w->rho[s], PhysicsPressure(ph, w->rho[s]), std::fabs(w->c[s]), w->V[s] * w->rho[s], w->P[s], w->V[s]};
 }
 
 // The force per unit mass [4] (PairLoad) on the particle at sorted position s from its
@@ -33,7 +36,7 @@ static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const C
   NeighbourIndex *nb;
   PetscReal      *bx, *by, *bz, *br2;
   NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
-  const PetscInt     n = CellListNeighbours(cl, s, cl->cellof[cl->order[s]], ph->kernel.support2, nb, bx, by, bz, br2);
+  const PetscInt     n = CellListNeighbours(cl, s, CellListCellOfSorted(cl, s), ph->kernel.support2, nb, bx, by, bz, br2);
   const PairParticle a = RhsPairParticle(ph, w, s);
   PetscInt           acted = 0;
   for (PetscInt d = 0; d < 3; d++) fp[d] = fv[d] = 0;

@@ -10,6 +10,9 @@
 // KIND_FLOATING: a particle of a floating body, moved by the body's rigid motion (bodies.h).
 enum ParticleKind { KIND_FLUID = 0, KIND_WALL = 1, KIND_MOVING = 2, KIND_INLET = 3, KIND_OUTLET = 4, KIND_FLOATING = 5 };
 
+// A ParticleKind in one byte, for the RHS's cell-ordered arrays.
+typedef unsigned char KindCode;
+
 // The kind rules, in one place.
 static inline bool KindIsFluid(PetscInt k) { return k == KIND_FLUID; }
 // A wall, fixed, moving or floating: its density holds the fluid back (boundary.h).
@@ -25,7 +28,9 @@ static inline bool KindFluidSide(PetscInt k) { return k == KIND_FLUID || k == KI
 // Where a field is written: in every snapshot, in checkpoints; optional: a checkpoint without
 // it is read as zeros. FIELD_FOR_*: the field exists only in a run that uses what it serves
 // (ParticlesCreate's uses); elsewhere its member of ParticleFields is NULL, and it costs nothing.
-enum { FIELD_SNAPSHOT = 1, FIELD_CHECKPOINT = 2, FIELD_OPTIONAL = 4, FIELD_FOR_MOTION = 8, FIELD_FOR_MDBC = 16, FIELD_FOR_VERLET = 32, FIELD_EOS = 64 };
+// FIELD_SWARM_PID: DMSwarm's own id field (DMSwarmField_pid), which the swarm registers and
+// migrates itself; its dataset keeps the list's name.
+enum { FIELD_SNAPSHOT = 1, FIELD_CHECKPOINT = 2, FIELD_OPTIONAL = 4, FIELD_FOR_MOTION = 8, FIELD_FOR_MDBC = 16, FIELD_FOR_VERLET = 32, FIELD_EOS = 64, FIELD_SWARM_PID = 128 };
 enum { FIELD_FOR_ALL = FIELD_FOR_MOTION | FIELD_FOR_MDBC | FIELD_FOR_VERLET };
 
 // One particle's block in the TS state vector: position, velocity, density.
@@ -40,7 +45,7 @@ enum { STATE_X = 0, STATE_V = 3, STATE_RHO = 6, STATE_DOF = 7 };
   F(m, "mass", 1, PetscReal, PETSC_REAL, FIELD_SNAPSHOT | FIELD_CHECKPOINT) \
   F(kind, "kind", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* ParticleKind */ \
   F(group, "group", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* the object that made it */ \
-  F(gid, "id", 1, PetscInt64, PETSC_INT64, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* global id, never changes */ \
+  F(gid, "id", 1, PetscInt64, PETSC_INT64, FIELD_SNAPSHOT | FIELD_CHECKPOINT | FIELD_SWARM_PID) /* global id, never changes */ \
   F(x0, "initial_position", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_FOR_MOTION) /* at t = 0 (laws, floating bodies) */ \
   F(ghost, "ghost_offset", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_MDBC) /* walls: to the mDBC ghost node at t = 0 */ \
   F(prev, "previous_state", 4, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_VERLET) /* v and rho one step back (verlet.h) */
@@ -52,7 +57,8 @@ SPH_PARTICLE_FIELDS(SPH_FIELD_NAME)
 
 // A field's description, for the modules that loop over them (output, checkpoints).
 typedef struct {
-  const char   *name;
+  const char   *name;  // of the dataset
+  const char   *field; // of the swarm field
   PetscInt      bs;
   PetscDataType type;
   int           flags;
@@ -67,6 +73,9 @@ typedef struct {
 enum { STATE_PARTS = 4 };
 extern const StatePart StateParts[STATE_PARTS];
 static const char *const FIELD_NAME_x = "position";
+
+// A field's name in the swarm.
+#define SPH_FIELD_SWARM_NAME(name, flags) (((flags) & FIELD_SWARM_PID) ? DMSwarmField_pid : (name))
 
 #define SPH_FIELD_ONE(member, name, bs, ctype, ptype, flags) +1
 enum { SPH_FIELD_COUNT = 0 SPH_PARTICLE_FIELDS(SPH_FIELD_ONE) };
@@ -118,17 +127,16 @@ typedef struct {
   // periodic image near it. Single precision is enough for both (its 6e-8 |x| against a skin
   // of a fraction of h) and saves 12 bytes per particle.
   float      *xref;
-  PetscInt   *perm; // sort work: the permutation and the keys (then the fields' buffer)
-  PetscInt64 *keys;
 } State;
 
 PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st);
 PetscErrorCode StateDestroy(State *st);
 // Room in the arrays below for the swarm's local size (after a migration).
 PetscErrorCode StateReserve(State *st);
-// Reorders the swarm's particles by st->keys (filled by the caller for each local particle),
-// ties by global id; the keys are overwritten.
-PetscErrorCode StateSort(State *st);
+// Reorders the swarm's particles by keys (filled by the caller, one per local particle), ties by
+// global id; perm: room for as many. The keys are overwritten: they serve as the permutation's
+// buffer.
+PetscErrorCode StateSort(State *st, PetscInt64 keys[], PetscInt perm[]);
 // Swarm -> owned arrays, and U placed on the swarm's state field; U is remade (collectively)
 // when some rank's count changed: *resized then says so.
 PetscErrorCode StateFromSwarm(State *st, PetscBool *resized);
