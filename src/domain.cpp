@@ -214,6 +214,40 @@ PetscErrorCode DomainView(const Domain *dom, PetscViewer viewer)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// Sends every particle to its owner, at most MIGRATE_BLOCK from each rank at a time: DMSwarm
+// packs the particles it sends and receives into buffers of their own, besides the swarm, which
+// at the first rebuild (each rank made a block of the lattice's rows) would hold about half of
+// the particles; blocks keep those buffers a few MB. The order the particles arrive in does not
+// matter: the sort by cell follows.
+static PetscErrorCode DomainMigrateInBlocks(const Domain *dom, DM sw)
+{
+  enum { MIGRATE_BLOCK = 1 << 16 };
+  MPI_Comm    comm;
+  PetscMPIInt rank;
+  PetscInt    left;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  do {
+    ParticleFields f;
+    PetscInt       sent = 0;
+    left                = 0;
+    PetscCall(ParticlesGetFields(sw, &f));
+    for (PetscInt i = 0; i < f.n; i++) {
+      const PetscMPIInt owner = DomainOwner(dom, &f.u[STATE_DOF * i + STATE_X]);
+      const bool        now   = owner != rank && sent < MIGRATE_BLOCK;
+      sent += now;
+      left += owner != rank && !now;
+      f.rank[i] = now ? owner : rank;
+    }
+    PetscCall(ParticlesRestoreFields(sw, &f));
+    PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &left, 1, MPIU_INT, MPI_SUM, comm));
+  } while (left);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
 {
   MPI_Comm       comm;
@@ -256,7 +290,7 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
     dom->removed += nout_global;
     PetscCall(PetscPrintf(comm, "removed %" PetscInt_FMT " particles that left the domain at step %" PetscInt_FMT " (%" PetscInt_FMT " so far)\n", nout_global, step, dom->removed));
   }
-  PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
+  PetscCall(DomainMigrateInBlocks(dom, sw));
   PetscCall(PetscLogEventEnd(SPH_Migrate, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

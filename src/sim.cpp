@@ -286,16 +286,21 @@ PetscErrorCode SimSyncSwarm(Sim *sim)
 }
 
 // A new decomposition when the work per rank drifted too far apart (swarm fields current,
-// particles on their owners, so the imbalance is the one the next steps would see).
-static PetscErrorCode SimBalance(Sim *sim, PetscBool *rebalanced)
+// particles on their owners, so the imbalance is the one the next steps would see). With first,
+// before the first migration, on more than one rank in any case: the particles were made (or
+// read) in blocks of rows, and sent to the uniform cuts' owners first, a rank could hold most of
+// them until the rebalance moved them on (the run's peak memory).
+static PetscErrorCode SimBalance(Sim *sim, PetscBool first, PetscBool *rebalanced)
 {
   ParticleFields f;
-  PetscReal      imb;
+  PetscReal      imb = 0;
+  PetscMPIInt    size;
 
   PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   PetscCall(ParticlesGetFields(sim->st.sw, &f));
-  PetscCall(DomainImbalance(&sim->dom, f.n, f.kind, &imb));
-  const PetscBool rebalance = (PetscBool)(sim->dom.balance > 0 && imb > sim->dom.balance);
+  if (!first) PetscCall(DomainImbalance(&sim->dom, f.n, f.kind, &imb));
+  const PetscBool rebalance = (PetscBool)(sim->dom.balance > 0 && (first ? size > 1 : imb > sim->dom.balance));
   if (rebalance) PetscCall(DomainBalance(&sim->dom, f.n, f.u + STATE_X, STATE_DOF, f.kind));
   PetscCall(ParticlesRestoreFields(sim->st.sw, &f));
   *rebalanced = rebalance;
@@ -358,8 +363,9 @@ PetscErrorCode SimRebuild(Sim *sim, PetscInt step, PetscReal t)
   const PetscInt64 gid_new = sim->io.next_gid; // the particles an inlet makes now get ids from here
   PetscCall(InOutApply(&sim->io, sim->st.sw, step, t));
   PetscCall(VerletHistoryStart(&sim->hist, sim->st.sw, gid_new));
+  if (!sim->nrebuild) PetscCall(SimBalance(sim, PETSC_TRUE, &rebalanced));
   PetscCall(DomainMigrate(&sim->dom, sim->st.sw, step, t));
-  PetscCall(SimBalance(sim, &rebalanced));
+  PetscCall(SimBalance(sim, PETSC_FALSE, &rebalanced));
   if (rebalanced) PetscCall(DomainMigrate(&sim->dom, sim->st.sw, step, t)); // to the new boxes
   PetscCall(SimSortByCell(sim));
   PetscCall(StateFromSwarm(&sim->st, &resized));
