@@ -281,7 +281,7 @@ PetscErrorCode SimView(const Sim *sim)
 PetscErrorCode SimSyncSwarm(Sim *sim)
 {
   PetscFunctionBeginUser;
-  PetscCall(VerletHistoryToSwarm(sim->ts, sim->st.sw, &sim->hist));
+  PetscCall(VerletHistoryFromTS(sim->ts, &sim->hist));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -5,7 +5,8 @@
 
 enum { VERLET_HISTORY = STATE_DOF - STATE_V }; // v and rho: what the history keeps of a particle's state
 
-// The history vector for the solution's particles.
+// The history vector for the solution's particles, without an array of its own: the caller
+// places the swarm's field on it (VerletHistoryFromSwarm).
 static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
 {
   PetscInt n;
@@ -13,7 +14,7 @@ static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
   PetscFunctionBeginUser;
   PetscCall(VecGetLocalSize(ts->vec_sol, &n));
   PetscCheck(n % STATE_DOF == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the local size %" PetscInt_FMT " is not a multiple of %d (x, v, rho per particle)", n, STATE_DOF);
-  PetscCall(VecCreateMPI(PetscObjectComm((PetscObject)ts), VERLET_HISTORY * (n / STATE_DOF), PETSC_DETERMINE, prev));
+  PetscCall(VecCreateMPIWithArray(PetscObjectComm((PetscObject)ts), 1, VERLET_HISTORY * (n / STATE_DOF), PETSC_DETERMINE, NULL, prev));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -191,25 +192,14 @@ PetscErrorCode TSSPHVerletSetHistory(TS ts, PetscBool valid, PetscReal dt_prev)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode VerletHistoryToSwarm(TS ts, DM sw, VerletHistory *h)
+PetscErrorCode VerletHistoryFromTS(TS ts, VerletHistory *h)
 {
-  ParticleFields   f;
-  Vec              prev;
-  const PetscReal *p;
-
-  Vec              U;
+  Vec prev, U;
 
   PetscFunctionBeginUser;
   PetscCall(TSGetSolution(ts, &U));
   if (!U) PetscFunctionReturn(PETSC_SUCCESS); // the TS has not started: h holds what a checkpoint gave
   PetscCall(TSSPHVerletGetHistory(ts, &prev, &h->valid, &h->dt));
-  if (!h->valid) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(VecGetArrayRead(prev, &p));
-  PetscCall(ParticlesGetFields(sw, &f));
-  for (PetscInt i = 0; i < f.n; i++)
-    for (PetscInt d = 0; d < VERLET_HISTORY; d++) f.prev[VERLET_HISTORY * i + d] = p[VERLET_HISTORY * i + d];
-  PetscCall(ParticlesRestoreFields(sw, &f));
-  PetscCall(VecRestoreArrayRead(prev, &p));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -218,19 +208,18 @@ PetscErrorCode VerletHistoryFromSwarm(TS ts, DM sw, const VerletHistory *h)
   ParticleFields f;
   Vec            prev;
   PetscBool      valid;
-  PetscReal      dt_prev, *p;
+  PetscReal      dt_prev;
 
   PetscFunctionBeginUser;
   PetscCall(TSSPHVerletGetHistory(ts, &prev, &valid, &dt_prev));
   if (!prev) PetscFunctionReturn(PETSC_SUCCESS); // not the Verlet scheme
-  if (h->valid) {
-    PetscCall(VecGetArray(prev, &p));
-    PetscCall(ParticlesGetFields(sw, &f));
-    for (PetscInt i = 0; i < f.n; i++)
-      for (PetscInt d = 0; d < VERLET_HISTORY; d++) p[VERLET_HISTORY * i + d] = f.prev[VERLET_HISTORY * i + d];
-    PetscCall(ParticlesRestoreFields(sw, &f));
-    PetscCall(VecRestoreArray(prev, &p));
-  }
+  // The field stays where it is until the swarm next changes size or order (the next rebuild,
+  // which places it anew).
+  PetscCall(ParticlesGetFields(sw, &f));
+  PetscCheck(f.prev, PETSC_COMM_SELF, PETSC_ERR_PLIB, "sphverlet: the swarm has no field %s", FIELD_NAME_prev);
+  PetscCall(VecResetArray(prev));
+  PetscCall(VecPlaceArray(prev, f.prev));
+  PetscCall(ParticlesRestoreFields(sw, &f));
   PetscCall(TSSPHVerletSetHistory(ts, h->valid, h->dt));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

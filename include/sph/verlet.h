@@ -20,23 +20,24 @@ PetscErrorCode TSRegisterSPHVerlet(void);
 // A first-order step every n steps (n >= 1; 1: symplectic-Euler-like steps only).
 PetscErrorCode TSSPHVerletSetSteps(TS ts, PetscInt n);
 // The previous step's v and rho, 4 per particle in the solution's order, made at the
-// solution's size if there is none; *valid: it holds the previous step; *dt_prev: that step's
+// solution's size if there is none, without an array (VerletHistoryFromSwarm places one); *valid: it holds the previous step; *dt_prev: that step's
 // dt. *prev is left NULL when ts is not of type sphverlet.
 PetscErrorCode TSSPHVerletGetHistory(TS ts, Vec *prev, PetscBool *valid, PetscReal *dt_prev);
 // After *prev was filled (valid) or to forget it (the next step is then first order).
 PetscErrorCode TSSPHVerletSetHistory(TS ts, PetscBool valid, PetscReal dt_prev);
 
-// The history of the particles, kept through the rebuilds that migrate and sort them: before one
-// (and before a checkpoint), the TS's previous step goes into the swarm field previous_state;
-// after it, back into the TS.
+// The history of the particles, kept through the rebuilds that migrate and sort them: the TS's
+// history vector is the swarm field previous_state, placed on it after each rebuild; before one
+// (and before a checkpoint) the TS's validity and dt go into h.
 typedef struct {
   PetscBool valid; // previous_state holds the previous step
   PetscReal dt;    // of this dt
 } VerletHistory;
 
-// TS -> swarm (nothing when ts is NULL, as while setting up or restarting: h stands).
-PetscErrorCode VerletHistoryToSwarm(TS ts, DM sw, VerletHistory *h);
-// Swarm -> TS (nothing when ts is not of type sphverlet).
+// TS -> h (nothing before the TS has a solution, as while setting up or restarting: h stands).
+PetscErrorCode VerletHistoryFromTS(TS ts, VerletHistory *h);
+// Swarm -> TS: the field placed on the TS's history vector, h's validity and dt (nothing when
+// ts is not of type sphverlet).
 PetscErrorCode VerletHistoryFromSwarm(TS ts, DM sw, const VerletHistory *h);
 // The particles of id >= gid0 were made between steps (an inlet's new buffer particles): their
 // history is their present v and rho, so that their next step starts from them.
