@@ -2,6 +2,9 @@
 #include "sph/sim.h"
 #include "sph/errors.h"
 #include "sph/log.h"
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <sys/resource.h>
 #ifdef _OPENMP
   #include <omp.h>
@@ -121,22 +124,46 @@ static PetscErrorCode SimHaloSummary(Sim *sim)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// This process's peak resident memory and, of what is resident now, the pages of files: the
+// libraries' code, which every rank on a node maps and the node holds once [bytes]. Linux's
+// /proc/self/status; elsewhere the peak from getrusage and no file pages.
+static void PeakMemory(PetscLogDouble *peak, PetscLogDouble *file)
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  *peak = 1024.0 * ru.ru_maxrss;
+  *file = 0;
+  if (FILE *f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f))
+      if (!std::strncmp(line, "RssFile:", 8)) *file = 1024.0 * std::atof(line + 8);
+    std::fclose(f);
+  }
+}
+
 // The run's totals: throughput per CPU second and pair, load balance, memory, counts.
 static PetscErrorCode SimSummary(Sim *sim, PetscInt steps, PetscReal t, PetscLogDouble wall, PetscLogDouble cpu, PetscInt64 pairs, PetscInt nrhs)
 {
-  PetscLogDouble cpu_sum, rss, rss_sum;
+  PetscLogDouble cpu_sum, rss, rss_file, mem[2], node_file = 0;
   PetscInt64     pairs_sum;
   PetscInt       ntot;
   PetscMPIInt    nranks;
   int            nthreads = 1;
-  struct rusage  ru;
+  MPI_Comm       node;
+  PetscMPIInt    node_rank;
 
   PetscFunctionBeginUser;
   PetscCall(DMSwarmGetSize(sim->st.sw, &ntot));
-  // Peak resident memory, summed over ranks (bytes per particle: what a larger run will need).
-  getrusage(RUSAGE_SELF, &ru);
-  rss = 1024.0 * ru.ru_maxrss;
-  PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  // Peak resident memory, summed over ranks (bytes per particle: what a larger run will need),
+  // and with the libraries' code counted once per node instead of once per rank.
+  PeakMemory(&rss, &rss_file);
+  PetscCallMPI(MPI_Comm_split_type(sim->comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
+  PetscCallMPI(MPI_Comm_rank(node, &node_rank));
+  PetscCall(MPIU_Allreduce(&rss_file, &node_file, 1, MPI_DOUBLE, MPI_MAX, node));
+  PetscCallMPI(MPI_Comm_free(&node));
+  mem[0] = rss;
+  mem[1] = rss - rss_file + (node_rank ? 0 : node_file);
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, mem, 2, MPI_DOUBLE, MPI_SUM, sim->comm));
   PetscCall(InOutSummary(&sim->io, &sim->st));
   PetscCall(SimHaloSummary(sim));
   PetscCall(BoundarySummary(sim->comm, &sim->bnd));
@@ -151,7 +178,7 @@ static PetscErrorCode SimSummary(Sim *sim, PetscInt steps, PetscReal t, PetscLog
   PetscCall(PetscPrintf(sim->comm, "time loop on %d ranks x %d threads: %.2f s wall, %.2f s CPU summed over ranks and threads, %.3g particle-steps per CPU second; %.1f neighbour pairs per particle and RHS evaluation, %.3g pairs per CPU second\n", nranks, nthreads, wall, cpu_sum, (double)ntot * steps / PetscMax(cpu_sum, 1e-9),
                         (double)pairs_sum / PetscMax((double)ntot * nrhs, 1), (double)pairs_sum / PetscMax(cpu_sum, 1e-9)));
   PetscCall(PetscPrintf(sim->comm, "load imbalance (max/mean work per rank, after each rebuild): %.3f at worst, %" PetscInt_FMT " rebalances (-sph_balance %g)\n", (double)sim->imbalance_max, sim->dom.rebalances, (double)sim->dom.balance));
-  PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle\n", rss_sum / 1048576.0, rss_sum / PetscMax(ntot, 1)));
+  PetscCall(PetscPrintf(sim->comm, "peak memory %.1f MB in all, %.0f bytes per particle; with the libraries' code once per node, not per rank: %.1f MB, %.0f bytes per particle\n", mem[0] / 1048576.0, mem[0] / PetscMax(ntot, 1), mem[1] / 1048576.0, mem[1] / PetscMax(ntot, 1)));
   PetscCall(PetscPrintf(sim->comm, "done: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %" PetscInt_FMT " particles, %" PetscInt_FMT " RHS evaluations, %" PetscInt_FMT " rebuilds, %.3g particle-steps/s, %" PetscInt_FMT " snapshots, %" PetscInt_FMT " particles removed\n", steps, (double)t, wall, ntot, sim->rhs.nrhs, sim->nrebuild, (double)ntot * steps / wall, sim->out.count, sim->dom.removed));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
