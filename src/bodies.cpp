@@ -332,7 +332,8 @@ PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const Halo *halo, con
     // Fluid, walls and other bodies push a body; its own particles do not.
     const auto group = [&](NeighbourIndex t) { const PetscInt j = cl->order[t]; return j < st->n ? st->group[j] : halo->group[j - st->n]; };
     const auto pulls = [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]) || (KindIsWall(w->kind[t]) && group(t) != st->group[i]); };
-    PetscReal  fp[3], fv[3], x[3] = {cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
+    PetscReal  fp[3], fv[3], x[3];
+    CellListPosition(cl, s, x);
     if (!RhsWallForce(bo->ph, w, cl, s, pulls, fp, fv)) continue;
     const PetscInt k = bo->of_group[st->group[i]];
     DomainNearestImage(bo->dom, bo->body[k].rm.X, x);

@@ -213,9 +213,10 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
       if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cell)) continue; // no fluid reaches it
       BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
       NeighbourIndex *nb;
-      PetscReal      *dx, *dy, *dz, *r2, rb;
+      PetscReal      *dx, *dy, *dz, *r2, rb, xb[3];
       NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);
-      const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, V, kind, &cl->xs[3 * s], off, nb, dx, dy, dz, r2, &rb);
+      CellListPosition(cl, s, xb);
+      const BoundaryFit fit = BoundaryExtrapolate(ph, cl, dom, rho, V, kind, xb, off, nb, dx, dy, dz, r2, &rb);
       nfit[fit]++;
       if (fit == BOUNDARY_FIT_LINEAR || bnd->fallback == MDBC_FALLBACK_SHEPARD) {
         bnd->rho[i]    = rb;

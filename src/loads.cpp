@@ -48,9 +48,10 @@ static void ForceRecords(const Loads *ld, Rhs *rhs, const State *st, const CellL
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= st->n || ld->of_group[st->group[i]] < 0) continue;
-    PetscReal fp[3], fv[3];
+    PetscReal fp[3], fv[3], x[3];
     if (!RhsWallForce(rhs->ph, w, cl, s, [&](NeighbourIndex t) { return KindFluidSide(w->kind[t]); }, fp, fv)) continue;
-    const PetscReal m = st->m[i], r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], m * fp[0], m * fp[1], m * fp[2], m * fv[0], m * fv[1], m * fv[2], cl->xs[3 * s], cl->xs[3 * s + 1], cl->xs[3 * s + 2]};
+    CellListPosition(cl, s, x);
+    const PetscReal m = st->m[i], r[11] = {(PetscReal)ld->of_group[st->group[i]], (PetscReal)st->gid[i], m * fp[0], m * fp[1], m * fp[2], m * fv[0], m * fv[1], m * fv[2], x[0], x[1], x[2]};
     rec.insert(rec.end(), r, r + 11);
   }
 }

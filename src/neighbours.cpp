@@ -86,14 +86,14 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
       for (; t > start[c] && before(o, order[t - 1]); t--) order[t] = order[t - 1];
       order[t] = o;
     }
-  PetscReal *xs = cl->xs;
+  PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap;
 #pragma omp parallel for schedule(static)
   for (PetscInt s = 0; s < np; s++) {
     const PetscInt   i = order[s];
     const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
-    xs[3 * s]          = x[0];
-    xs[3 * s + 1]      = x[1];
-    xs[3 * s + 2]      = x[2];
+    xs[s]              = x[0];
+    ys[s]              = x[1];
+    zs[s]              = x[2];
   }
   PetscCall(PetscLogEventEnd(SPH_Neighbours, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -199,7 +199,8 @@ static inline PetscReal FinishParticle(const Rhs *rhs, const State *st, const Ce
   const Physics  *ph    = rhs->ph;
   const PetscInt  kindi = w->kind[s];
   const bool      fluid = RhsFlows(w, s);
-  const PetscReal *xs   = &cl->xs[3 * s];
+  PetscReal       xs[3];
+  CellListPosition(cl, s, xs);
   // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h)
   // and walls whose density mdbc sets (boundary.h).
   fi[STATE_RHO] = kindi == KIND_INLET || (!fluid && (BoundaryFitted(rhs->bnd, i) || InOutZone(rhs->io, xs))) ? 0 : sum.drho;

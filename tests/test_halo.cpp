@@ -93,8 +93,11 @@ int main(int argc, char **argv)
       std::vector<PetscInt64> a, b;
       const PetscInt          m = CellListNeighbours(&cl, s, c, radius * radius, nb.data(), dx.data(), dy.data(), dz.data(), r2.data());
       for (PetscInt q = 0; q < m; q++) {
-        const PetscInt  t    = nb[q];
-        const PetscReal e[3] = {cl.xs[3 * s] - cl.xs[3 * t], cl.xs[3 * s + 1] - cl.xs[3 * t + 1], cl.xs[3 * s + 2] - cl.xs[3 * t + 2]};
+        const PetscInt t = nb[q];
+        PetscReal      xs_[3], xt[3];
+        CellListPosition(&cl, s, xs_);
+        CellListPosition(&cl, t, xt);
+        const PetscReal e[3] = {xs_[0] - xt[0], xs_[1] - xt[1], xs_[2] - xt[2]};
         if (e[0] != dx[q] || e[1] != dy[q] || e[2] != dz[q] || e[0] * e[0] + e[1] * e[1] + e[2] * e[2] != r2[q]) bad_nb++; // the offsets it returns
         a.push_back(gid(t));
       }

@@ -19,7 +19,7 @@ typedef struct {
   PetscInt   np, cap;     // particles binned, allocated
   PetscInt  *start;       // ncell+1: particles of cell c are sorted positions start[c] .. start[c+1]-1
   PetscInt  *order;       // sorted position -> input index (owned first, then ghosts)
-  PetscReal *xs;          // positions in sorted order, 3 per particle
+  PetscReal *xs;          // positions in sorted order, by component: x of each, then y (from cap on), then z (from 2 cap)
 } CellList;
 
 // layers: DMDA cell layers added around this rank's cells (they must cover the halo width).
@@ -40,6 +40,12 @@ static inline void CellListScratch(CellList *cl, PetscInt64 **wide, PetscInt **i
 // Bins n particles; x(i) = xa + i*stride for i < na, xb + (i-na)*stride after; gid likewise.
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
                              PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride);
+
+// The position of sorted position s.
+static inline void CellListPosition(const CellList *cl, PetscInt s, PetscReal x[3])
+{
+  for (PetscInt d = 0; d < 3; d++) x[d] = cl->xs[d * cl->cap + s];
+}
 
 // The local cell of sorted position s (< np): the one whose range holds it.
 static inline PetscInt CellListCellOfSorted(const CellList *cl, PetscInt s)
@@ -75,7 +81,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
 {
   const PetscInt   ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal  xi = x[0], yi = x[1], zi = x[2];
-  const PetscReal *xs = cl->xs;
+  const PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap; // by component: the candidates' loads are contiguous
   const PetscInt   R  = cl->reach;
   PetscInt         n = 0, m = 0, p0 = 0, p1 = 0; // m candidates' distances stored; the previous row's p0 .. p1-1 not yet compacted
   const auto       compact = [&]() {
@@ -93,7 +99,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
       PetscReal     *e2 = r2 + m + (p1 - p0) - t0; // this row's distances, after the previous row's
 #pragma omp simd
       for (PetscInt t = t0; t < t1; t++) {
-        const PetscReal ex = xi - xs[3 * t], ey = yi - xs[3 * t + 1], ez = zi - xs[3 * t + 2];
+        const PetscReal ex = xi - xs[t], ey = yi - ys[t], ez = zi - zs[t];
         e2[t] = ex * ex + ey * ey + ez * ez;
       }
       m += p1 - p0; // the previous row, compacted while this row's stores retire
@@ -106,9 +112,9 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
 #pragma omp simd
   for (PetscInt q = 0; q < n; q++) {
     const NeighbourIndex t = nb[q];
-    dx[q] = xi - xs[3 * t];
-    dy[q] = yi - xs[3 * t + 1];
-    dz[q] = zi - xs[3 * t + 2];
+    dx[q] = xi - xs[t];
+    dy[q] = yi - ys[t];
+    dz[q] = zi - zs[t];
   }
   return n;
 }
@@ -116,7 +122,9 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
 // The neighbours of sorted position s (in local cell `cell`), as CellListNeighboursOf.
 static inline PetscInt CellListNeighbours(const CellList *cl, PetscInt s, PetscInt cell, PetscReal r2max, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
-  return CellListNeighboursOf(cl, &cl->xs[3 * s], s, cell, r2max, nb, dx, dy, dz, r2);
+  PetscReal x[3];
+  CellListPosition(cl, s, x);
+  return CellListNeighboursOf(cl, x, s, cell, r2max, nb, dx, dy, dz, r2);
 }
 
 // The most candidates CellListNeighbours can visit for one particle: (2 reach + 1)^3 sub-cells
