@@ -263,7 +263,7 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
     PetscReal *x = &f.u[STATE_DOF * i + STATE_X];
     DomainWrap(dom, x);
     if (DomainInside(dom, x)) {
-      f.rank[i] = DomainOwner(dom, x);
+      f.rank[i] = 0; // kept: DomainMigrateInBlocks sends it to its owner
     } else {
       f.rank[i] = -1;
       if (shown++ < max_shown)
