@@ -35,7 +35,7 @@ PetscErrorCode CellListReserve(CellList *cl, PetscInt np)
   if (StateGrow(np, &cap)) {
     PetscCall(PetscFree2(cl->order, cl->xs));
     cl->cap = cap;
-    PetscCall(PetscMalloc2(cl->cap, &cl->order, 3 * cl->cap, &cl->xs));
+    PetscCall(PetscMalloc2(cl->cap, &cl->order, 3 * cl->cap + 3, &cl->xs)); // 3 past the last z: CellListCollectRow's loads
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

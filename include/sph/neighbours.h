@@ -10,6 +10,10 @@
 #ifdef _OPENMP
   #include <omp.h>
 #endif
+#if defined(__AVX2__) && defined(__FMA__) && defined(PETSC_USE_REAL_DOUBLE)
+  #include <immintrin.h>
+  #define SPH_COLLECT_AVX2 1
+#endif
 
 typedef struct {
   PetscInt   split, reach; // sub-cells per DMDA cell along each axis; neighbour reach in sub-cells
@@ -71,20 +75,75 @@ static inline PetscInt CellListCellOf(const CellList *cl, const Domain *dom, con
 // for AVX2, only where AVX-512 masks the mixed widths).
 typedef ptrdiff_t NeighbourIndex;
 
+#ifdef SPH_COLLECT_AVX2
+// For each 4-bit mask of 64-bit lanes, the 32-bit lane indices that move the selected lanes to
+// the front, in order (AVX2 has no compress instruction).
+struct CellListLeftPack {
+  alignas(32) int idx[16][8];
+};
+static constexpr CellListLeftPack CellListMakeLeftPack()
+{
+  CellListLeftPack p{};
+  for (int m = 0; m < 16; m++) {
+    int k = 0;
+    for (int l = 0; l < 4; l++)
+      if (m >> l & 1) {
+        p.idx[m][2 * k]     = 2 * l;
+        p.idx[m][2 * k + 1] = 2 * l + 1;
+        k++;
+      }
+  }
+  return p;
+}
+static constexpr CellListLeftPack kCellListLeftPack = CellListMakeLeftPack();
+
+// The candidates t0 .. t1-1 within sqrt(r2max) of (xi, yi, zi), t != skip, appended to nb[]
+// and r2[] from n on, four at a time: r2 as the portable loop computes it, the lanes in reach
+// packed to the front and stored whole (the lists have room for 4 past the candidates, and the
+// positions' array for 3 past the last particle). Returns the new n.
+__attribute__((noinline)) static PetscInt CellListCollectRow(const PetscReal *xs, const PetscReal *ys, const PetscReal *zs, PetscReal xi, PetscReal yi, PetscReal zi, PetscInt t0, PetscInt t1, PetscInt skip, PetscReal r2max, PetscInt n, NeighbourIndex nb[], PetscReal r2[])
+{
+  const __m256d vx = _mm256_set1_pd(xi), vy = _mm256_set1_pd(yi), vz = _mm256_set1_pd(zi), vr2 = _mm256_set1_pd(r2max);
+  const __m256i vskip = _mm256_set1_epi64x(skip), vend = _mm256_set1_epi64x(t1), four = _mm256_set1_epi64x(4);
+  __m256i       vt    = _mm256_setr_epi64x(t0, t0 + 1, t0 + 2, t0 + 3);
+  for (PetscInt t = t0; t < t1; t += 4) {
+    const __m256d ex = _mm256_sub_pd(vx, _mm256_loadu_pd(xs + t)), ey = _mm256_sub_pd(vy, _mm256_loadu_pd(ys + t)), ez = _mm256_sub_pd(vz, _mm256_loadu_pd(zs + t));
+    const __m256d e2   = _mm256_fmadd_pd(ez, ez, _mm256_fmadd_pd(ex, ex, _mm256_mul_pd(ey, ey))); // as GCC contracts the portable sum
+    const __m256i keep = _mm256_andnot_si256(_mm256_cmpeq_epi64(vt, vskip), _mm256_and_si256(_mm256_castpd_si256(_mm256_cmp_pd(e2, vr2, _CMP_LT_OQ)), _mm256_cmpgt_epi64(vend, vt)));
+    const int     m    = _mm256_movemask_pd(_mm256_castsi256_pd(keep));
+    const __m256i perm = _mm256_load_si256((const __m256i *)kCellListLeftPack.idx[m]);
+    _mm256_storeu_si256((__m256i *)(nb + n), _mm256_permutevar8x32_epi32(vt, perm));
+    _mm256_storeu_pd(r2 + n, _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(e2), perm)));
+    n += _mm_popcnt_u32((unsigned)m);
+    vt = _mm256_add_epi64(vt, four);
+  }
+  return n;
+}
+#endif
+
 // The particles near point x (in local cell `cell`): every sorted position t != skip within
 // sqrt(r2max), cell by cell in a fixed order, written to nb[] with dx = x - x_t in dx[], dy[],
 // dz[] and r2 = |dx|^2 in r2[]; returns their number. The arrays need room for the candidates,
 // CellListMaxCandidates. Compacted lists let the pair loop run over neighbours only, in SIMD.
-// Three passes, since only the first and the last vectorise: the candidates' distances (SIMD),
-// the compaction of those in reach (one compare and two stores each), their offsets (SIMD).
+// Without AVX2, three passes, since only the first and the last vectorise: the candidates'
+// distances (SIMD), the compaction of those in reach (one compare and two stores each), their
+// offsets (SIMD). With it, the first two are one, CellListCollectRow (the same lists).
 static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal x[3], PetscInt skip, PetscInt cell, PetscReal r2max, NeighbourIndex nb[], PetscReal dx[], PetscReal dy[], PetscReal dz[], PetscReal r2[])
 {
   const PetscInt   ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal  xi = x[0], yi = x[1], zi = x[2];
   const PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap; // by component: the candidates' loads are contiguous
   const PetscInt   R  = cl->reach;
-  PetscInt         n = 0, m = 0, p0 = 0, p1 = 0; // m candidates' distances stored; the previous row's p0 .. p1-1 not yet compacted
-  const auto       compact = [&]() {
+  PetscInt         n = 0;
+#ifdef SPH_COLLECT_AVX2
+  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
+    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
+      const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
+      n                  = CellListCollectRow(xs, ys, zs, xi, yi, zi, cl->start[row + PetscMax(ci - R, 0)], cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1], skip, r2max, n, nb, r2);
+    }
+#else
+  PetscInt   m = 0, p0 = 0, p1 = 0; // m candidates' distances stored; the previous row's p0 .. p1-1 not yet compacted
+  const auto compact = [&]() {
     for (PetscInt t = p0; t < p1; t++) { // in place: r2[n] lies at or before r2[m - (p1 - t)]
       const PetscReal d2 = r2[m - (p1 - t)];
       nb[n] = t;
@@ -109,6 +168,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
     }
   m += p1 - p0;
   compact();
+#endif
 #pragma omp simd
   for (PetscInt q = 0; q < n; q++) {
     const NeighbourIndex t = nb[q];
@@ -135,7 +195,7 @@ static inline PetscInt CellListMaxCandidates(const CellList *cl)
   for (PetscInt c = 0; c < cl->ncell; c++) occ = PetscMax(occ, cl->start[c + 1] - cl->start[c]);
   PetscInt cells = 1; // (2 reach + 1) per axis, fewer where the grid is narrower (2D: one across y)
   for (PetscInt d = 0; d < 3; d++) cells *= PetscMin(2 * cl->reach + 1, cl->n[d]);
-  return cells * occ;
+  return cells * occ + 4; // and room for CellListCollectRow's last stores
 }
 
 // Whether a cell within the neighbour reach of local cell c is flagged (flag: one per local cell).
