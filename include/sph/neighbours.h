@@ -135,13 +135,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
   const PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap; // by component: the candidates' loads are contiguous
   const PetscInt   R  = cl->reach;
   PetscInt         n = 0;
-#ifdef SPH_COLLECT_AVX2
-  for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
-    for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
-      const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
-      n                  = CellListCollectRow(xs, ys, zs, xi, yi, zi, cl->start[row + PetscMax(ci - R, 0)], cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1], skip, r2max, n, nb, r2);
-    }
-#else
+#ifndef SPH_COLLECT_AVX2
   PetscInt   m = 0, p0 = 0, p1 = 0; // m candidates' distances stored; the previous row's p0 .. p1-1 not yet compacted
   const auto compact = [&]() {
     for (PetscInt t = p0; t < p1; t++) { // in place: r2[n] lies at or before r2[m - (p1 - t)]
@@ -151,12 +145,16 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
       n += (d2 < r2max) & (t != skip);
     }
   };
+#endif
   for (PetscInt k = PetscMax(ck - R, 0); k <= PetscMin(ck + R, cl->n[2] - 1); k++)
     for (PetscInt j = PetscMax(cj - R, 0); j <= PetscMin(cj + R, cl->n[1] - 1); j++) {
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
       const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
-      PetscReal     *e2 = r2 + m + (p1 - p0) - t0; // this row's distances, after the previous row's
-#pragma omp simd
+#ifdef SPH_COLLECT_AVX2
+      n = CellListCollectRow(xs, ys, zs, xi, yi, zi, t0, t1, skip, r2max, n, nb, r2);
+#else
+      PetscReal *e2 = r2 + m + (p1 - p0) - t0; // this row's distances, after the previous row's
+  #pragma omp simd
       for (PetscInt t = t0; t < t1; t++) {
         const PetscReal ex = xi - xs[t], ey = yi - ys[t], ez = zi - zs[t];
         e2[t] = ex * ex + ey * ey + ez * ez;
@@ -165,7 +163,9 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
       compact();
       p0 = t0;
       p1 = t1;
+#endif
     }
+#ifndef SPH_COLLECT_AVX2
   m += p1 - p0;
   compact();
 #endif
