@@ -4,6 +4,9 @@
 #include "sph/errors.h"
 #include "sph/log.h"
 #include <string>
+#if defined(__GLIBC__)
+  #include <malloc.h>
+#endif
 
 static const char help[] = "sph: 3D weakly compressible SPH for free-surface flows (DMSwarm, DMDA, PetscSF, TS).\n"
                            "With no options it runs a small dam break; -options_file cases/<case>.opts runs a case.\n"
@@ -58,8 +61,23 @@ static PetscErrorCode Run(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// Debian's SuperLU_DIST, which PETSc links, sets glibc's malloc at load time to never map
+// large blocks and never trim the heap (mallopt M_MMAP_MAX 0, M_TRIM_THRESHOLD -1). Every
+// particle array then comes from the heap, and what the first rebuild frees (the particles
+// made on a rank and sent on, the migration's buffers) stays resident in fragments: 8 % of
+// the peak on 4 ranks at 3.7e6 particles. glibc's defaults: blocks of 128 kB and more are
+// mapped and given back when freed.
+static void MallocDefaults(void)
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 65536);
+  mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+#endif
+}
+
 int main(int argc, char **argv)
 {
+  MallocDefaults();
   if (ErrorsCheckOptionsFiles(argc, argv)) return 1;
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   const int status = ErrorsExitStatus(Run());
