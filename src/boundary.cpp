@@ -200,7 +200,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
   CellListFlagCells(cl, bnd->fluid_cell, [&](PetscInt s) { return KindFluidSide(kind[s]); });
   // Owned particles' values, read by the pair loop through the sorted arrays. Each wall's fit
   // reads only fluid densities: no order dependence.
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : nfit[:3])
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : nfit[:3])
   for (PetscInt cell = 0; cell < cl->ncell; cell++)
     for (PetscInt s = cl->start[cell]; s < cl->start[cell + 1]; s++) {
       const PetscInt i = cl->order[s];
