@@ -13,15 +13,15 @@
 // If |det| of that matrix is below 1e-3 (it is dimensionless; about 1 with a full support) the
 // ghost node lies outside the fluid (above a free surface, at its corners): -sph_mdbc_fallback
 // dbc (the default) lets such a wall's density follow the continuity equation as under DBC,
-// from the value it holds (its initial one, or where the equation left it: a fit is not stored); -sph_mdbc_fallback shepard takes the Shepard value
-// sum m_j W_gj / sum V_j W_gj, and rho0 with no fluid particle in reach, as DualSPHysics does
-// (which, like this code, does not clamp rho_b to rho0). The Shepard value above a free surface
-// is the fluid's density there, a pressure where there should be none: in the still-water tank
-// it drives the start-up flow to 30 times DBC's (docs/validation.md). A wall's density set by
-// the fit is not integrated; the walls' velocity stays the prescribed one. With
-// -sph_mdbc_push_only a wall on the fallback acts with max(rho, rho0): above a free surface that
-// recedes, its density falls by the continuity equation, and it would pull the fluid's last
-// layer into tension.
+// from the value it holds (its initial one, or where the equation left it: a fit is not
+// stored); -sph_mdbc_fallback shepard takes the Shepard value sum m_j W_gj / sum V_j W_gj,
+// and rho0 with no fluid particle in reach, as DualSPHysics does (which, like this code, does
+// not clamp rho_b to rho0). The Shepard value above a free surface is the fluid's density
+// there, a pressure where there should be none: in the still-water tank it drives the start-up
+// flow to 30 times DBC's (docs/validation.md). A wall's density set by the fit is not
+// integrated; the walls' velocity stays the prescribed one. With -sph_mdbc_push_only a wall on
+// the fallback acts with max(rho, rho0): above a free surface that recedes, its density falls by
+// the continuity equation, and it would pull the fluid's last layer into tension.
 #include "sph/motion.h"
 #include "sph/halo.h"
 #include "sph/neighbours.h"
