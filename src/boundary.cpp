@@ -6,7 +6,7 @@
 const char *const BoundaryTypes[] = {"dbc", "mdbc", "BoundaryType", "BOUNDARY_", NULL};
 const char *const MdbcFallbacks[] = {"dbc", "shepard", "MdbcFallback", "MDBC_FALLBACK_", NULL};
 
-PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
+PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, PetscReal wall_friction, Boundary *bnd)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(bnd, sizeof(*bnd)));
@@ -18,6 +18,13 @@ PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd)
   PetscCall(PetscOptionsBool("-sph_mdbc_push_only", "mdbc: a wall on the fallback (the continuity equation) whose density is below rho0 acts with rho0, so that it pushes the fluid and never pulls it", NULL, bnd->push_only, &bnd->push_only, NULL));
   PetscOptionsEnd();
   PetscCheck(!bnd->push_only || bnd->type == BOUNDARY_MDBC, comm, SPH_ERR_INPUT, "-sph_mdbc_push_only is for -sph_boundary mdbc (the walls of -sph_boundary dbc follow the continuity equation alone)");
+  PetscCheck(wall_friction == 1 || bnd->type == BOUNDARY_MDBC, comm, SPH_ERR_INPUT, "-sph_wall_friction %g needs -sph_boundary mdbc: a wall particle's normal is the direction of its ghost-node offset", (double)wall_friction);
+  bnd->normals = (PetscBool)(wall_friction < 1);
+  bnd->vec3    = MPI_DATATYPE_NULL;
+  if (bnd->normals) {
+    PetscCallMPI(MPI_Type_contiguous(3, MPIU_REAL, &bnd->vec3));
+    PetscCallMPI(MPI_Type_commit(&bnd->vec3));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -27,6 +34,8 @@ PetscErrorCode BoundaryDestroy(Boundary *bnd)
   PetscCall(PetscFree2(bnd->rho, bnd->fitted));
   PetscCall(PetscFree(bnd->rho_ghost));
   PetscCall(PetscFree(bnd->fluid_cell));
+  PetscCall(PetscFree3(bnd->normal, bnd->normal_own, bnd->normal_ghost));
+  if (bnd->vec3 != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&bnd->vec3));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -113,6 +122,12 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt n
     bnd->cell_cap = ncell;
     PetscCall(PetscMalloc1(bnd->cell_cap, &bnd->fluid_cell));
   }
+  cap = bnd->normal_cap;
+  if (bnd->normals && StateGrow(f.n + nghost, &cap)) { // the owned and the ghost arrays fit in the sorted one's size
+    PetscCall(PetscFree3(bnd->normal, bnd->normal_own, bnd->normal_ghost));
+    bnd->normal_cap = cap;
+    PetscCall(PetscMalloc3(3 * cap, &bnd->normal, 3 * cap, &bnd->normal_own, 3 * cap, &bnd->normal_ghost));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -191,6 +206,31 @@ void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal o
   for (PetscInt d = 0; d < 3; d++) off[d] = xg[d] - xb[d];
 }
 
+// The walls' unit normals at time t into bnd->normal (BoundaryNormals): the owned walls' from
+// their ghost-node offsets, the ghosts' from their owners.
+static PetscErrorCode NormalsApply(Boundary *bnd, const MotionTable *laws, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], PetscReal t, const KindCode kind[])
+{
+  PetscFunctionBeginUser;
+#pragma omp parallel for schedule(static)
+  for (PetscInt s = 0; s < cl->np; s++) {
+    const PetscInt i = cl->order[s];
+    if (i >= nown) continue;
+    PetscReal *n = &bnd->normal_own[3 * i], off[3] = {0, 0, 0};
+    if (KindIsWall(kind[s])) BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, &bnd->offset[3 * i], t, off);
+    const PetscReal r = std::sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]);
+    for (PetscInt d = 0; d < 3; d++) n[d] = r > 0 ? off[d] / r : 0;
+  }
+  PetscCall(PetscSFBcastBegin(halo->sf, bnd->vec3, bnd->normal_own, bnd->normal_ghost, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo->sf, bnd->vec3, bnd->normal_own, bnd->normal_ghost, MPI_REPLACE));
+#pragma omp parallel for schedule(static)
+  for (PetscInt s = 0; s < cl->np; s++) {
+    const PetscInt   i = cl->order[s];
+    const PetscReal *n = i < nown ? &bnd->normal_own[3 * i] : &bnd->normal_ghost[3 * (i - nown)];
+    for (PetscInt d = 0; d < 3; d++) bnd->normal[3 * s + d] = n[d];
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], const PetscReal own_m[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const KindCode kind[], const NeighbourLists *lists)
 {
   const PetscReal reach2 = 4 * ph->kernel.support2; // a ghost node within a support of the surface
@@ -234,6 +274,7 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
     const PetscInt i = cl->order[s];
     PairParticleSetEOS(ph, s, i < nown ? bnd->rho[i] : bnd->rho_ghost[i - nown], i < nown ? own_m[i] : halo->m[i - nown], false, rho, c, P, V);
   }
+  if (bnd->normals) PetscCall(NormalsApply(bnd, laws, cl, halo, nown, own_group, own_x0, t, kind));
   PetscCall(PetscLogEventEnd(SPH_Boundary, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

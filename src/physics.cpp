@@ -23,6 +23,7 @@ void PhysicsDefaults(Physics *ph)
   ph->shift_splash  = 1.0;
   ph->alpha       = 0.1;
   ph->beta        = 0.0;
+  ph->wall_friction = 1.0;
   ph->eps_xsph    = 0.25;
   ph->delta_sph   = DELTA_SPH_FOURTAKAS;
   ph->delta       = 0.1;
@@ -72,6 +73,7 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, PetscInt dim, Physics *ph)
   PetscCall(PetscOptionsReal("-sph_shifting_splash", "Particle shifting: div r below which a particle is in a splash and does not shift (default: a third of the dimension)", NULL, ph->shift_splash, &ph->shift_splash, NULL));
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (Monaghan)", NULL, ph->alpha, &ph->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (Monaghan)", NULL, ph->beta, &ph->beta, NULL));
+  PetscCall(PetscOptionsReal("-sph_wall_friction", "Factor of the tangential relative velocity in the dissipation (-sph_alpha or the Riemann solver's) between fluid and wall particles: 1 as between fluid particles, 0 a wall without numerical friction (the normal part acts whole; -sph_nu's laminar term keeps its no-slip; needs -sph_boundary mdbc below 1)", NULL, ph->wall_friction, &ph->wall_friction, NULL));
   PetscCall(PetscOptionsReal("-sph_xsph", "XSPH coefficient epsilon (0 disables)", NULL, ph->eps_xsph, &ph->eps_xsph, NULL));
   PetscCall(PetscOptionsEnum("-sph_delta_sph", "Density diffusion between fluid particles: none, molteni (Molteni & Colagrossi 2009) or fourtakas (Fourtakas et al. 2019: only the non-hydrostatic part of the density differences) (default fourtakas)", NULL, DeltaSPHTypes, (PetscEnum)ph->delta_sph, (PetscEnum *)&ph->delta_sph, NULL));
   PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion coefficient delta, dimensionless (with -sph_delta_sph molteni or fourtakas; at most 0.1 with -ts_type sphverlet)", NULL, ph->delta, &ph->delta, NULL));
@@ -80,6 +82,7 @@ PetscErrorCode PhysicsSetFromOptions(MPI_Comm comm, PetscInt dim, Physics *ph)
   PetscCheck(ph->rho0 > 0, comm, SPH_ERR_INPUT, "-sph_rho0 %g must be positive", (double)ph->rho0);
   PetscCheck(ph->gamma > 0, comm, SPH_ERR_INPUT, "-sph_gamma %g must be positive", (double)ph->gamma);
   PetscCheck(ph->alpha >= 0 && ph->beta >= 0, comm, SPH_ERR_INPUT, "-sph_alpha %g and -sph_beta %g must not be negative", (double)ph->alpha, (double)ph->beta);
+  PetscCheck(ph->wall_friction >= 0 && ph->wall_friction <= 1, comm, SPH_ERR_INPUT, "-sph_wall_friction %g must be in [0, 1]", (double)ph->wall_friction);
   PetscCheck(ph->eps_xsph >= 0 && ph->eps_xsph <= 1, comm, SPH_ERR_INPUT, "-sph_xsph %g must be in [0, 1]", (double)ph->eps_xsph);
   PetscCheck(ph->shift_coef >= 0, comm, SPH_ERR_INPUT, "-sph_shifting %g must not be negative", (double)ph->shift_coef);
   PetscCheck(ph->shift_R >= 0, comm, SPH_ERR_INPUT, "-sph_shifting_clump %g must not be negative", (double)ph->shift_R);
@@ -131,6 +134,7 @@ PetscErrorCode PhysicsView(const Physics *ph, PetscReal dp, PetscReal Hmax, Pets
   if (ph->kernel_gradient == KERNEL_GRADIENT_LATTICE) PetscCall(PetscViewerASCIIPrintf(viewer, " (x 1/M, M = %.6g)", (double)ph->gradient_moment));
   PetscCall(PetscViewerASCIIPrintf(viewer, ", particle mass %s dp^%" PetscInt_FMT "%s\n", ph->particle_mass == PARTICLE_MASS_DENSITY ? "initial density x" : "rho0", ph->dim, ph->dim == 2 ? " (per unit width)" : ""));
   if (ph->shift_coef > 0) PetscCall(PetscViewerASCIIPrintf(viewer, "         particle shifting A %g, R %g\n", (double)ph->shift_coef, (double)ph->shift_R));
+  if (ph->wall_friction < 1) PetscCall(PetscViewerASCIIPrintf(viewer, "         wall friction %g: the dissipation against walls keeps %g of the tangential relative velocity\n", (double)ph->wall_friction, (double)ph->wall_friction));
   PetscCall(KernelLatticeStiffness(&ph->kernel, dp, PHYSICS_LATTICE_QMIN, &stiff, q));
   const PetscReal gmag = std::sqrt(ph->g[0] * ph->g[0] + ph->g[1] * ph->g[1] + ph->g[2] * ph->g[2]);
   const PetscReal rate = std::sqrt(2 * gmag * Hmax * std::pow(dp, ph->dim) * PetscMax(-stiff, 0.0)); // at p = rho0 |g| Hmax

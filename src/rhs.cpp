@@ -113,7 +113,8 @@ __attribute__((always_inline)) static inline void PairAdd(const Physics *ph, con
   const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
   const PairParticle a = {w->rho[s], p_s, std::fabs(w->c[s]), 0.0, w->P[s], w->V[s]}, b = {w->rho[t], 0.0, std::fabs(w->c[t]), w->V[t] * w->rho[t], w->P[t], w->V[t]}; // b's pressure acts through P; a's mass is not used
   PairSum            one = {0, {0, 0, 0}, {0, 0, 0}, 0, {0, 0, 0}, {0, 0, 0}, 0};
-  PairInteractionOf<K, Series, Opt>(ph, dx, std::sqrt(br2[q]), dv, a, b, (PetscBool)(fluid & (w->c[t] > 0)), &one);
+  const PetscReal    nt[3] = {(Opt & PAIR_WALL_SLIP) ? w->normal[3 * t] : 0.0, (Opt & PAIR_WALL_SLIP) ? w->normal[3 * t + 1] : 0.0, (Opt & PAIR_WALL_SLIP) ? w->normal[3 * t + 2] : 0.0};
+  PairInteractionOf<K, Series, Opt>(ph, dx, std::sqrt(br2[q]), dv, a, b, nt, (PetscBool)(fluid & (w->c[t] > 0)), &one);
   drho += one.drho;
   a0 += one.acc[0];
   a1 += one.acc[1];
@@ -161,7 +162,7 @@ static inline void NeighbourSumK(const Physics *ph, const RhsWork *w, PetscInt s
   const PetscReal       p_s    = PhysicsPressure(ph, w->rho[s]); // the EOS's, as the RHS arrays' P
   const bool            series = p_s >= ph->p_series;
   const unsigned        opt    = (ph->dissipation == DISSIPATION_RIEMANN ? PAIR_RIEMANN : 0) | (ph->shift_coef > 0 && fluid ? PAIR_SHIFT : 0) |
-                       (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0); // both act on fluid particles only
+                       (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0) | (fluid && w->normal ? PAIR_WALL_SLIP : 0); // these act on fluid particles only
   table[opt + PAIR_OPTS * series](ph, w, s, p_s, fluid, n, nb, bx, by, bz, br2, sum);
 }
 
@@ -286,6 +287,7 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   PetscCall(NeighbourListsReserve(&w->lists, CellListMaxCandidates(cl)));
   PetscCall(BodiesKinematics(rhs->bodies, st, u)); // before the walls' densities: mdbc turns the bodies' ghost nodes
   PetscCall(BoundaryApply(rhs->bnd, rhs->ph, rhs->laws, rhs->dom, cl, halo, st->n, st->group, st->x0, st->m, t, w->rho, w->c, w->P, w->V, w->kind, &w->lists));
+  w->normal = BoundaryNormals(rhs->bnd);
   PairLoop(rhs, st, cl, t, f, &mx, &npairs);
   PetscCall(BodiesDynamics(rhs->bodies, st, halo, w, cl, t));
   BodiesRates(rhs->bodies, st, f);

@@ -158,7 +158,7 @@ static PetscErrorCode SimSetFromOptions(Sim *sim)
   PetscCall(SimReadOptions(sim));
   PetscCall(PhysicsSetFromOptions(sim->comm, sim->geo.dim, &sim->ph));
   PetscCall(PhysicsSetUp(sim->comm, &sim->ph, sim->h, sim->geo.dp, sim->geo.Hmax));
-  PetscCall(BoundarySetFromOptions(sim->comm, &sim->bnd));
+  PetscCall(BoundarySetFromOptions(sim->comm, sim->ph.wall_friction, &sim->bnd));
   PetscCall(InOutSetFromOptions(sim->comm, &sim->geo, sim->ph.kernel.support, &sim->io));
   PetscCall(DomainSetFromOptions(sim->comm, sim->geo.dim, &sim->dom));
   PetscCall(SimDomainBox(sim, box));

@@ -58,6 +58,24 @@ foreach(np 1 3)
   set_tests_properties(physics_couette_np${np} PROPERTIES FIXTURES_REQUIRED couette_np${np})
 endforeach()
 
+# The 2D Couette flow of cases/couette_2d.opts by the laminar viscosity (as above); then driven by
+# the artificial viscosity alone (alpha = 2, c0 = 0.1 m/s: nu = alpha h c0/8 = 2.5e-6 m^2/s in 2D,
+# the transient gone by t = 1 s) against the wall friction factor [26]: -sph_wall_friction 1
+# gives the no-slip line u = U z/d, 0 a plate without shear stress that leaves the water at rest
+# (--flow slip: u = 0), each within 2 % of U.
+set(COUETTE_2D -options_file ${PROJECT_SOURCE_DIR}/cases/couette_2d.opts -sph_output_interval 0 -sph_monitor 0)
+set(COUETTE_2D_AV -sph_nu 0 -sph_alpha 2 -sph_c0 0.1)
+foreach(run "laminar;couette;" "friction1;couette;${COUETTE_2D_AV};-sph_wall_friction;1" "friction0;slip;${COUETTE_2D_AV};-sph_wall_friction;0")
+  list(POP_FRONT run name flow)
+  sph_mpi_test(physics_couette_2d_${name}_run 1 $<TARGET_FILE:sph> ${COUETTE_2D} ${run} -sph_output_dir couette_2d_${name})
+  set_tests_properties(physics_couette_2d_${name}_run PROPERTIES FIXTURES_SETUP couette_2d_${name})
+  add_test(NAME physics_couette_2d_${name} COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate.py profile couette_2d_${name} --flow ${flow} --d 1e-3 --dp 5e-5 --U 1e-4 --plot couette_2d_${name}/profile.png)
+  set_tests_properties(physics_couette_2d_${name} PROPERTIES FIXTURES_REQUIRED couette_2d_${name})
+endforeach()
+# The walls' normals across ranks and with a turning wall: 1 against 3 ranks, bitwise.
+sph_mpi_test(physics_parallel_wall_friction_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -sph_wall_friction 0.5 -test_dir physics_parallel_wall_friction_np3)
+sph_mpi_test(physics_parallel_wall_friction_stirrer_np3 3 $<TARGET_FILE:test_parallel> ${STIRRER} -sph_wall_friction 0 -test_dir physics_parallel_wall_friction_stirrer_np3)
+
 # Bad periodic setups stop the run with a message naming the option.
 sph_physics_error(periodic_letter "-sph_periodic xq: use the letters x, y and z" -sph_periodic xq)
 set(COUETTE_NARROW -options_file ${PROJECT_SOURCE_DIR}/cases/couette.opts -bottom_box 0,0,-1.25e-4,2e-4,4e-4,2.5e-5 -top_box 0,0,9.75e-4,2e-4,4e-4,1.125e-3 -water_box 0,0,2.5e-5,2e-4,4e-4,9.75e-4)

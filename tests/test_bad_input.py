@@ -88,6 +88,8 @@ TABLE = [
     ("unknown particle mass", ["-sph_particle_mass", "heavy"], r"heavy for -sph_particle_mass"),
     ("Riemann limiter slope zero", ["-sph_riemann_eta", "0"], r"-sph_riemann_eta 0\.? must be positive"),
     ("negative shifting coefficient", ["-sph_shifting", "-1"], r"-sph_shifting -1\.? must not be negative"),
+    ("wall friction above 1", ["-sph_wall_friction", "1.5"], r"-sph_wall_friction 1\.5 must be in \[0, 1\]"),
+    ("wall friction under DBC", ["-sph_boundary", "dbc", "-sph_wall_friction", "0"], r"-sph_wall_friction 0\.? needs -sph_boundary mdbc"),
     ("gauge wet fraction above 1", ["-sph_gauge_pressure", "0.1,0.02,0.02", "-sph_gauge_pressure_wet", "1.5"], r"-sph_gauge_pressure_wet 1\.5 must be in \[0, 1\]"),
     ("shifting splash above its surface", ["-sph_shifting_splash", "2.8"], r"-sph_shifting_splash 2\.8 must be in \[0, -sph_shifting_surface 2\.5\]"),
     ("dimension 4", ["-sph_dim", "4"], r"-sph_dim 4: the dimension is 2 or 3"),

@@ -3,7 +3,10 @@
 //      approaching ones (the limiter's two branches), opposite pair forces;
 //   2. the particle shifting [18] on a lattice: no shift and div r = 3 inside it, a displaced
 //      particle shifted back towards its site, a surface particle shifted only normal to grad C;
-//   3. PairLoad: its pressure and viscous parts add up to the momentum of PairInteraction.
+//   3. PairLoad: its pressure and viscous parts add up to the momentum of PairInteraction;
+//   4. the wall friction factor [26]: Pi_ij against a wall without the tangential part of v_ij at
+//      f = 0, half of it at f = 1/2 (beta = 0), the normal approach whole, and the wall's PairLoad
+//      opposite to the fluid particle's force.
 #include "sph/physics.h"
 #include <cmath>
 #include <vector>
@@ -46,7 +49,7 @@ static PetscErrorCode TestRiemann(void)
   for (PetscReal du : {-0.5, 0.05, 0.5, 5.0}) { // along -e: approaching for du > 0
     const PetscReal dv[3] = {-du * e[0], -du * e[1], -du * e[2]};
     PairSum         s     = PairSum{};
-    PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dx, r, dv, a, b, PETSC_TRUE, &s);
+    PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dx, r, dv, a, b, PairNoNormal, PETSC_TRUE, &s);
     const PetscReal pi   = -s.acc[0] / (m * F * dx[0]);
     const PetscReal dur  = du * r * r / (r * r + ph.eta2); // regularised as mu
     const PetscReal want = du > 0 ? dur * PetscMin(ph.riemann_eta * dur, ph.c0) / rho : 0;
@@ -57,8 +60,8 @@ static PetscErrorCode TestRiemann(void)
   const PetscReal dv[3] = {-0.3, -0.1, 0.2}, dxm[3] = {-dx[0], -dx[1], -dx[2]}, dvm[3] = {0.3, 0.1, -0.2};
   const PairParticle ai = PairParticleOf(1003, 40, 10.1, 1.1 * m), bj = PairParticleOf(995, -20, 9.9, 0.9 * m);
   PairSum            si = PairSum{}, sj = PairSum{};
-  PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dx, r, dv, ai, bj, PETSC_TRUE, &si);
-  PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dxm, r, dvm, bj, ai, PETSC_TRUE, &sj);
+  PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dx, r, dv, ai, bj, PairNoNormal, PETSC_TRUE, &si);
+  PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(&ph, dxm, r, dvm, bj, ai, PairNoNormal, PETSC_TRUE, &sj);
   PetscReal err = 0, mag = 0;
   for (PetscInt d = 0; d < 3; d++) {
     err = PetscMax(err, std::fabs(ai.m * si.acc[d] + bj.m * sj.acc[d]));
@@ -81,7 +84,7 @@ static PairSum ShiftSums(const Physics *ph, PetscReal dp, PetscInt n, PetscReal 
         const PetscReal y[3] = {i * dp, j * dp, k * dp}, dx[3] = {x[0] - y[0], x[1] - y[1], x[2] - y[2]}, dv[3] = {0, 0, 0};
         const PetscReal r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
         if (y[2] > ztop || (i == n / 2 && j == n / 2 && k == n / 2) || r >= ph->kernel.support) continue;
-        PairInteractionOf<KERNEL_WENDLAND, false, PAIR_SHIFT>(ph, dx, r, dv, a, a, PETSC_TRUE, &s);
+        PairInteractionOf<KERNEL_WENDLAND, false, PAIR_SHIFT>(ph, dx, r, dv, a, a, PairNoNormal, PETSC_TRUE, &s);
       }
   return s;
 }
@@ -135,7 +138,7 @@ static PetscErrorCode TestLoad(void)
     PairSum   s = PairSum{};
     PetscReal pres[3] = {0, 0, 0}, visc[3] = {0, 0, 0}, err = 0, mag = 0;
     PairInteraction(&ph, dx, r, dv, 1002, 998, 30, -10, 10.1, 9.9, 1.1e-3, PETSC_TRUE, &s);
-    PairLoad(&ph, dx, r, dv, PairParticleOf(1002, 30, 10.1, 0), PairParticleOf(998, -10, 9.9, 1.1e-3), pres, visc);
+    PairLoad(&ph, dx, r, dv, PairParticleOf(1002, 30, 10.1, 0), PairParticleOf(998, -10, 9.9, 1.1e-3), PairNoNormal, pres, visc);
     for (PetscInt d = 0; d < 3; d++) {
       err = PetscMax(err, std::fabs(pres[d] + visc[d] - s.acc[d]));
       mag = PetscMax(mag, std::fabs(s.acc[d]));
@@ -146,12 +149,56 @@ static PetscErrorCode TestLoad(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// 4. A fluid particle i at x_j + dx over a floor particle j of normal n = +z, both at p = 0 so
+// that the pair force is Pi_ij's alone.
+static PetscErrorCode TestWallFriction(void)
+{
+  const PetscReal dp = 0.01, rho = 1000, m = rho * dp * dp * dp, dx[3] = {0.6 * dp, 0, 0.8 * dp}, r = dp, n[3] = {0, 0, 1};
+  const PetscReal dxm[3] = {-dx[0], -dx[1], -dx[2]};
+  char            msg[256];
+  Physics         ph;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "Wall friction (-sph_wall_friction f): a fluid particle 1 dp from a floor particle, p = 0:\n"));
+  PetscCall(SetUp(&ph, DISSIPATION_MONAGHAN, dp, 1.4, 0));
+  const PairParticle a = PairParticleOf(rho, 0, ph.c0, 0), b = PairParticleOf(rho, 0, ph.c0, m);
+  const PetscReal    slide[3] = {-1, 0, 0}, fall[3] = {0, 0, -1};
+  PairSum            full = PairSum{}, fullfall = PairSum{};
+  PairInteractionOf<KERNEL_WENDLAND, false, 0>(&ph, dx, r, slide, a, b, PairNoNormal, PETSC_FALSE, &full);
+  PairInteractionOf<KERNEL_WENDLAND, false, 0>(&ph, dx, r, fall, a, b, PairNoNormal, PETSC_FALSE, &fullfall);
+  for (PetscReal f : {0.0, 0.5}) {
+    ph.wall_friction = f;
+    PairSum sl = PairSum{}, fa = PairSum{};
+    PairInteractionOf<KERNEL_WENDLAND, false, PAIR_WALL_SLIP>(&ph, dx, r, slide, a, b, n, PETSC_FALSE, &sl);
+    PairInteractionOf<KERNEL_WENDLAND, false, PAIR_WALL_SLIP>(&ph, dx, r, fall, a, b, n, PETSC_FALSE, &fa);
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "f = %.1f, sliding along the floor: a_x = %.6e, f times that at f = 1 %.6e", (double)f, (double)sl.acc[0], (double)(f * full.acc[0])));
+    PetscCall(Report((PetscBool)(full.acc[0] != 0 && std::fabs(sl.acc[0] - f * full.acc[0]) <= 1e-14 * std::fabs(full.acc[0])), msg));
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "f = %.1f, falling onto the floor: a_z = %.6e, as at f = 1 %.6e", (double)f, (double)fa.acc[2], (double)fullfall.acc[2]));
+    PetscCall(Report((PetscBool)(fullfall.acc[2] != 0 && fa.acc[2] == fullfall.acc[2] && sl.drho == full.drho), msg));
+    // The floor particle's load from the fluid particle (its own normal), against the fluid's force.
+    const PetscReal dv[3] = {-0.7, 0.2, -0.4}, dvm[3] = {0.7, -0.2, 0.4};
+    const PairParticle wi = PairParticleOf(1004, 50, 10.2, 1.2 * m), fj = PairParticleOf(997, -15, 9.8, 0.9 * m);
+    PairSum   fl = PairSum{};
+    PetscReal pres[3] = {0, 0, 0}, visc[3] = {0, 0, 0}, err = 0, mag = 0;
+    PairInteractionOf<KERNEL_WENDLAND, false, PAIR_WALL_SLIP>(&ph, dx, r, dv, fj, wi, n, PETSC_FALSE, &fl);
+    PairLoad(&ph, dxm, r, dvm, wi, fj, n, pres, visc);
+    for (PetscInt d = 0; d < 3; d++) {
+      err = PetscMax(err, std::fabs(fj.m * fl.acc[d] + wi.m * (pres[d] + visc[d])));
+      mag = PetscMax(mag, std::fabs(fj.m * fl.acc[d]));
+    }
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "f = %.1f: the wall's load opposite to the fluid particle's force, |m_i a_i + m_j a_j| / |m_i a_i| = %.1e", (double)f, (double)(err / mag)));
+    PetscCall(Report((PetscBool)(err / mag < 1e-14), msg));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(TestRiemann());
   PetscCall(TestShifting());
   PetscCall(TestLoad());
+  PetscCall(TestWallFriction());
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", fails ? "FAILED" : "all checks passed"));
   PetscCall(PetscFinalize());
   return fails ? 1 : 0;

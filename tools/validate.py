@@ -9,7 +9,7 @@
     validate.py waves        DIR --depth H --period T --stroke S --window t1,t2  (piston wave maker)
                              [--flume-length L]  (also fit linear theory's record: is the window clean?)
     validate.py mixing       DIR --omega W --ramp R --axis x,y                   (stirred tank)
-    validate.py profile      DIR --flow poiseuille|couette --d D ...            (channel flows)
+    validate.py profile      DIR --flow poiseuille|couette|slip --d D ...       (channel flows)
     validate.py buchner      DIR --H H [--column p_X_Y_Z] [--compare DIR2]      (dam break: wall pressure)
     validate.py hydrostatic-force DIR --depth H --length L --width W            (forces on a tank's walls)
 
@@ -674,8 +674,8 @@ def cmd_profile(a, rep):
         scale, what = a.F * a.d**2 / (8 * a.nu), "u_max = F d^2/(8 nu)"
     else:
         if a.U is None:
-            raise InputError("--flow couette needs --U")
-        exact = lambda zz: a.U * zz / a.d
+            raise InputError(f"--flow {a.flow} needs --U")
+        exact = (lambda zz: a.U * zz / a.d) if a.flow == "couette" else (lambda zz: 0 * zz)  # a wall without shear stress moves no fluid
         scale, what = a.U, "the plate's speed U"
     # Mean over each layer of particles (the flow is along x; the layers are z = const).
     layer = np.round(z / a.dp).astype(int)
@@ -956,13 +956,13 @@ def main(argv):
 
     sp = sub.add_parser("profile", help="channel flow: the steady profile u(z) against the analytic one")
     common(sp)
-    sp.add_argument("--flow", choices=["poiseuille", "couette"], required=True)
+    sp.add_argument("--flow", choices=["poiseuille", "couette", "slip"], required=True, help="slip: the Couette plates without friction (-sph_wall_friction 0 and no laminar viscosity), u = 0")
     sp.add_argument("--d", type=float, required=True, help="distance between the plates (their first wall-particle layers) [m]")
     sp.add_argument("--z0", type=float, default=0.0, help="z of the lower plate [m] (default 0)")
     sp.add_argument("--dp", type=float, required=True, help="particle spacing [m] (the layers of the profile)")
     sp.add_argument("--nu", type=float, help="kinematic viscosity [m^2/s] (poiseuille)")
     sp.add_argument("--F", type=float, help="driving body force [m/s^2] (poiseuille)")
-    sp.add_argument("--U", type=float, help="speed of the upper plate [m/s] (couette)")
+    sp.add_argument("--U", type=float, help="speed of the upper plate [m/s] (couette, slip)")
     sp.add_argument("--tol", type=float, default=0.02, help="largest error in units of u_max (poiseuille) or U (couette) (default 0.02)")
 
     sp = sub.add_parser("hydrostatic-force", help="water at rest: the forces on a tank's side walls and floor")

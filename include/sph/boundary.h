@@ -49,10 +49,16 @@ typedef struct {
   PetscInt     cell_cap;
   bool        *fluid_cell; // per local cell of the cell list (a byte each): holds a fluid-side particle
   PetscInt64   nfit[3];   // wall evaluations by BoundaryFit, summed over the run (this rank)
+  PetscBool    normals;   // -sph_wall_friction below 1: the walls' unit normals for the pair loop
+  PetscInt     normal_cap;
+  PetscReal   *normal;    // per sorted position, 3 each: a wall's ghost-node direction at t, zero for others
+  PetscReal   *normal_own, *normal_ghost; // the owned walls' (3 each, cap), the ghosts' from their owners (ghost_cap)
+  MPI_Datatype vec3;      // 3 reals, the SF's unit for the normals
 } Boundary;
 
-// Reads -sph_boundary, -sph_mdbc_fallback and -sph_mdbc_push_only.
-PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, Boundary *bnd);
+// Reads -sph_boundary, -sph_mdbc_fallback and -sph_mdbc_push_only; wall_friction is
+// -sph_wall_friction (physics.h), which below 1 needs mdbc's walls' normals.
+PetscErrorCode BoundarySetFromOptions(MPI_Comm comm, PetscReal wall_friction, Boundary *bnd);
 PetscErrorCode BoundaryDestroy(Boundary *bnd);
 // The halo width the boundary needs: the kernel support plus the skin, or for mdbc 3 supports
 // plus the skin (a ghost node lies up to 2 supports from its wall particle, its fluid one more).
@@ -79,11 +85,18 @@ BoundaryFit BoundaryExtrapolate(const Physics *ph, const CellList *cl, const Dom
 void BoundaryOffsetAt(const Motion *mo, const PetscReal x0[3], const PetscReal off0[3], PetscReal t, PetscReal off[3]);
 // mdbc (else nothing): the walls' rho, p, c and P = p/rho^2, V = m/rho (PairParticle) in the
 // cell-ordered arrays of the RHS, owned ones with a fluid particle within a support
-// extrapolated (the others' pressure acts on no fluid), ghost ones from their owners.
+// extrapolated (the others' pressure acts on no fluid), ghost ones from their owners; with
+// normals, bnd->normal too.
 // own_group, own_x0, own_m: the owned particles' group, position at t = 0 (moving walls: their
 // offset turns with their group's law in laws at time t) and mass (the ghosts' are the halo's).
 // lists: the RHS's per-thread lists, with room for CellListMaxCandidates(cl).
 PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable *laws, const Domain *dom, const CellList *cl, const Halo *halo, PetscInt nown, const PetscInt own_group[], const PetscReal own_x0[], const PetscReal own_m[], PetscReal t, PetscReal rho[], PetscReal c[], PetscReal P[], PetscReal V[], const KindCode kind[], const NeighbourLists *lists);
+// The walls' unit normals per sorted position of the last BoundaryApply (3 each, zero for the
+// other particles), or NULL without -sph_wall_friction below 1.
+static inline const PetscReal *BoundaryNormals(const Boundary *bnd)
+{
+  return bnd->normals ? bnd->normal : NULL;
+}
 // Whether owned particle i is a wall whose density the last BoundaryApply set: its d rho/dt is 0.
 static inline bool BoundaryFitted(const Boundary *bnd, PetscInt i)
 {

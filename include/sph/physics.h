@@ -36,6 +36,7 @@ typedef struct {
   PetscReal    shift_surface, shift_splash; // div r below which a particle is near the free surface, in a splash
   PetscReal    alpha;     // artificial viscosity, linear term
   PetscReal    beta;      // artificial viscosity, quadratic term
+  PetscReal    wall_friction; // -sph_wall_friction: the factor of the tangential relative velocity in Pi_ij against a wall [26]
   PetscReal    eps_xsph;  // XSPH coefficient (0 disables)
   PetscReal    eta2;      // 0.01 h^2, keeps mu_ij finite at r -> 0
   DeltaSPHType delta_sph; // density diffusion term
@@ -149,7 +150,8 @@ typedef struct {
 // The options of the pair terms fixed at compile time (a template argument of PairInteractionOf).
 // PAIR_NO_DIFFUSION and PAIR_NO_XSPH leave out terms that are off (delta_coef = 0, eps_xsph = 0),
 // whose work the selects would otherwise do for nothing.
-enum { PAIR_RIEMANN = 1, PAIR_SHIFT = 2, PAIR_NO_DIFFUSION = 4, PAIR_NO_XSPH = 8, PAIR_OPTS = 16 };
+// PAIR_WALL_SLIP: -sph_wall_friction below 1, with the walls' normals.
+enum { PAIR_RIEMANN = 1, PAIR_SHIFT = 2, PAIR_NO_DIFFUSION = 4, PAIR_NO_XSPH = 8, PAIR_WALL_SLIP = 16, PAIR_OPTS = 32 };
 
 // What the pair terms need of each particle: density, pressure, speed of sound, mass, and the
 // quotients P = p/rho^2 and V = m/rho, computed once per particle rather than once per pair.
@@ -194,6 +196,16 @@ static inline PetscReal PairDissipation(const Physics *ph, PetscReal vdotr, Pets
   return du * PetscMin(ph->riemann_eta * du, cb) * irhob;
 }
 
+// v_ij . x_ij as the dissipation Pi_ij [5], [17] sees it in a pair with a wall particle of unit
+// normal n (mdbc's ghost-node direction; zero for any other particle): the tangential part of
+// v_ij times f = -sph_wall_friction, its normal part whole [26]; vdotr itself where n = 0.
+static inline PetscReal PairWallVdotr(PetscReal f, const PetscReal n[3], const PetscReal dv[3], const PetscReal dx[3], PetscReal vdotr)
+{
+  const PetscReal nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  const PetscReal vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2], xn = dx[0] * n[0] + dx[1] * n[1] + dx[2] * n[2];
+  return vdotr - (1 - f) * (nn * vdotr - vn * xn);
+}
+
 // The factor of v_i - v_j in the laminar viscosity [6] (Lo & Shao 2002):
 // 4 nu m_j/(rho_i + rho_j) F; 0 when off (nu4 = 0).
 static inline PetscReal PairLaminarViscosity(const Physics *ph, const PairParticle &b, PetscReal irhob, PetscReal F)
@@ -202,23 +214,25 @@ static inline PetscReal PairLaminarViscosity(const Physics *ph, const PairPartic
 }
 
 // One pair: dx = x_i - x_j, r = |dx| < kernel support, dv = v_i - v_j; a and b: particles i
-// and j; fluid_pair: both are fluid (XSPH and density diffusion act between fluid particles
-// only). K: the kernel (ph->kernel.type); Series: as for PhysicsHydrostaticDensityDifference;
+// and j; nj: j's unit normal if it is a wall, else zero (read with PAIR_WALL_SLIP only);
+// fluid_pair: both are fluid (XSPH and density diffusion act between fluid particles only). K: the kernel (ph->kernel.type); Series: as for PhysicsHydrostaticDensityDifference;
 // Opt: PAIR_RIEMANN (ph->dissipation is riemann), PAIR_SHIFT (ph->shifting is on),
-// PAIR_NO_DIFFUSION (no density diffusion), PAIR_NO_XSPH (its sum not needed).
+// PAIR_NO_DIFFUSION (no density diffusion), PAIR_NO_XSPH (its sum not needed), PAIR_WALL_SLIP.
 // Straight-line code with selects, no branches, so that the loop over neighbours vectorises.
 // [n]: the equations of docs/model.md.
 template <KernelType K, bool Series, unsigned Opt>
-static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3], const PairParticle &a, const PairParticle &b, PetscBool fluid_pair, PairSum *s)
+static inline void PairInteractionOf(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3], const PairParticle &a, const PairParticle &b, const PetscReal nj[3], PetscBool fluid_pair, PairSum *s)
 {
   const PetscReal F     = KernelFOf<K>(&ph->kernel, r); // grad_i W = F dx [1]
   const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
   // Continuity [3] (Monaghan 1992): d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij
   s->drho += b.m * vdotr * F;
-  // Momentum [4] (Monaghan 1992): pressure + the artificial viscosity [5] + the laminar viscosity [6]
+  // Momentum [4] (Monaghan 1992): pressure + the artificial viscosity [5] (against a wall with
+  // -sph_wall_friction [26]) + the laminar viscosity [6]
   const PetscReal irhob = 2.0 / (a.rho + b.rho); // 1/rho_ij, rho_ij = (rho_i + rho_j)/2
   PetscReal       mu_neg;
-  const PetscReal pi_ij = PairDissipation<(Opt & PAIR_RIEMANN) ? DISSIPATION_RIEMANN : DISSIPATION_MONAGHAN>(ph, vdotr, r, irhob, 0.5 * (a.c + b.c), &mu_neg);
+  const PetscReal vdotw = (Opt & PAIR_WALL_SLIP) ? PairWallVdotr(ph->wall_friction, nj, dv, dx, vdotr) : vdotr;
+  const PetscReal pi_ij = PairDissipation<(Opt & PAIR_RIEMANN) ? DISSIPATION_RIEMANN : DISSIPATION_MONAGHAN>(ph, vdotw, r, irhob, 0.5 * (a.c + b.c), &mu_neg);
   s->mu_max             = PetscMax(s->mu_max, mu_neg);
   const PetscReal coef  = -b.m * (a.P + b.P + pi_ij) * F; // P = p/rho^2
   const PetscReal visc  = PairLaminarViscosity(ph, b, irhob, F);
@@ -264,8 +278,11 @@ static inline void PhysicsShiftingVelocity(const Physics *ph, PetscReal u, const
   for (PetscInt d = 0; d < 3; d++) du[d] -= dn * sum.gradc[d];
 }
 
+// The normal of a particle that is not a wall.
+static const PetscReal PairNoNormal[3] = {0, 0, 0};
+
 // The same with the kernel and the dissipation chosen at run time, for particles i and j given
-// by density, pressure, speed of sound (and m_j).
+// by density, pressure, speed of sound (and m_j); j is not a wall with a normal.
 static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3],
                                    PetscReal rho_i, PetscReal rho_j, PetscReal p_i, PetscReal p_j,
                                    PetscReal c_i, PetscReal c_j, PetscReal m_j, PetscBool fluid_pair, PairSum *s)
@@ -274,27 +291,28 @@ static inline void PairInteraction(const Physics *ph, const PetscReal dx[3], Pet
   const bool         R = ph->dissipation == DISSIPATION_RIEMANN;
   switch (ph->kernel.type) { // the shifting sums are for the RHS's loop only
   case KERNEL_WENDLAND:
-    if (R) PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, fluid_pair, s);
-    else PairInteractionOf<KERNEL_WENDLAND, false, 0>(ph, dx, r, dv, a, b, fluid_pair, s);
+    if (R) PairInteractionOf<KERNEL_WENDLAND, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
+    else PairInteractionOf<KERNEL_WENDLAND, false, 0>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
     break;
   case KERNEL_QUINTIC:
-    if (R) PairInteractionOf<KERNEL_QUINTIC, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, fluid_pair, s);
-    else PairInteractionOf<KERNEL_QUINTIC, false, 0>(ph, dx, r, dv, a, b, fluid_pair, s);
+    if (R) PairInteractionOf<KERNEL_QUINTIC, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
+    else PairInteractionOf<KERNEL_QUINTIC, false, 0>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
     break;
   default:
-    if (R) PairInteractionOf<KERNEL_CUBIC, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, fluid_pair, s);
-    else PairInteractionOf<KERNEL_CUBIC, false, 0>(ph, dx, r, dv, a, b, fluid_pair, s);
+    if (R) PairInteractionOf<KERNEL_CUBIC, false, PAIR_RIEMANN>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
+    else PairInteractionOf<KERNEL_CUBIC, false, 0>(ph, dx, r, dv, a, b, PairNoNormal, fluid_pair, s);
   }
 }
 
 // The force per unit mass on particle i from neighbour j in [4], split into the pressure part
 // pres and the viscous part visc (the dissipation [5] or [17] and the laminar viscosity [6]),
-// each added to. The loads on a wall (loads.h) are the sums of m_i times these over its
-// particles i and their fluid neighbours j.
-static inline void PairLoad(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3], const PairParticle &a, const PairParticle &b, PetscReal pres[3], PetscReal visc[3])
+// each added to; n: i's unit normal for -sph_wall_friction [26] (PairNoNormal without). The loads
+// on a wall (loads.h) are the sums of m_i times these over its particles i and their fluid
+// neighbours j.
+static inline void PairLoad(const Physics *ph, const PetscReal dx[3], PetscReal r, const PetscReal dv[3], const PairParticle &a, const PairParticle &b, const PetscReal n[3], PetscReal pres[3], PetscReal visc[3])
 {
   const PetscReal F     = KernelF(&ph->kernel, r);
-  const PetscReal vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+  const PetscReal vdotr = PairWallVdotr(ph->wall_friction, n, dv, dx, dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]);
   const PetscReal irhob = 2.0 / (a.rho + b.rho);
   PetscReal       mu_neg;
   const PetscReal cb    = 0.5 * (a.c + b.c);

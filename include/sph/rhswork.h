@@ -13,6 +13,7 @@ typedef struct {
                         // the pair loop's fluid-pair mask comes with a value it gathers anyway
   PetscReal *P, *V;     // p/rho^2 and m/rho (PairParticle); the mass is V rho
   KindCode  *kind;
+  const PetscReal *normal; // the walls' unit normals (BoundaryNormals), or NULL without -sph_wall_friction below 1
   bool      *active;    // per local cell (a byte: there are more cells than particles): holds a particle that is not a fixed wall
   PetscInt   ncell_cap; // cells active has room for
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
@@ -45,7 +46,7 @@ static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const C
     if (!pulls(t)) continue;
     const PetscReal dx[3] = {bx[q], by[q], bz[q]};
     const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
-    PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, RhsPairParticle(ph, w, t), fp, fv);
+    PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, RhsPairParticle(ph, w, t), w->normal ? &w->normal[3 * s] : PairNoNormal, fp, fv);
     acted++;
   }
   return acted;
