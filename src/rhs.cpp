@@ -41,11 +41,12 @@ PetscErrorCode RhsDestroy(Rhs *rhs)
   PetscFunctionBeginUser;
   PetscCall(PetscFree6(w->v, w->rho, w->c, w->P, w->V, w->kind));
   PetscCall(PetscFree(w->active));
+  PetscCall(PetscFree(w->wall_cell));
   PetscCall(NeighbourListsDestroy(&w->lists));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
+static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell, bool wall_cells)
 {
   PetscFunctionBeginUser;
   PetscInt cap = w->cap;
@@ -56,8 +57,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell)
   }
   if (ncell > w->ncell_cap) { // a rebalance may give the rank a larger cell grid
     PetscCall(PetscFree(w->active));
+    PetscCall(PetscFree(w->wall_cell));
     w->ncell_cap = ncell;
     PetscCall(PetscMalloc1(ncell, &w->active));
+    if (wall_cells) PetscCall(PetscMalloc1(ncell, &w->wall_cell));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -156,23 +159,24 @@ static constexpr std::array<NeighbourSumFn, sizeof...(I)> NeighbourSumTable(std:
 
 // NeighbourSum with the series test and the pair options fixed at compile time.
 template <KernelType K>
-static inline void NeighbourSumK(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+static inline void NeighbourSumK(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, bool slip, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
   static constexpr auto table  = NeighbourSumTable<K>(std::make_integer_sequence<unsigned, 2 * PAIR_OPTS>());
   const PetscReal       p_s    = PhysicsPressure(ph, w->rho[s]); // the EOS's, as the RHS arrays' P
   const bool            series = p_s >= ph->p_series;
   const unsigned        opt    = (ph->dissipation == DISSIPATION_RIEMANN ? PAIR_RIEMANN : 0) | (ph->shift_coef > 0 && fluid ? PAIR_SHIFT : 0) |
-                       (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0) | (fluid && w->normal ? PAIR_WALL_SLIP : 0); // these act on fluid particles only
+                       (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0) | (slip ? PAIR_WALL_SLIP : 0); // these act on fluid particles only
   table[opt + PAIR_OPTS * series](ph, w, s, p_s, fluid, n, nb, bx, by, bz, br2, sum);
 }
 
-// NeighbourSum with the kernel fixed at compile time as well.
-static inline void NeighbourSumOf(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
+// NeighbourSum with the kernel fixed at compile time as well; slip: a fluid particle with a wall
+// in reach and its normal (-sph_wall_friction below 1).
+static inline void NeighbourSumOf(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, bool slip, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
   switch (ph->kernel.type) {
-  case KERNEL_WENDLAND: NeighbourSumK<KERNEL_WENDLAND>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  case KERNEL_QUINTIC: NeighbourSumK<KERNEL_QUINTIC>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum); break;
-  default: NeighbourSumK<KERNEL_CUBIC>(ph, w, s, fluid, n, nb, bx, by, bz, br2, sum);
+  case KERNEL_WENDLAND: NeighbourSumK<KERNEL_WENDLAND>(ph, w, s, fluid, slip, n, nb, bx, by, bz, br2, sum); break;
+  case KERNEL_QUINTIC: NeighbourSumK<KERNEL_QUINTIC>(ph, w, s, fluid, slip, n, nb, bx, by, bz, br2, sum); break;
+  default: NeighbourSumK<KERNEL_CUBIC>(ph, w, s, fluid, slip, n, nb, bx, by, bz, br2, sum);
   }
 }
 
@@ -239,6 +243,7 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
     PetscReal      *bx, *by, *bz, *br2;
     NeighbourListsOfThread(&w->lists, &nb, &bx, &by, &bz, &br2);
     int near_active = -1; // whether a moving particle is within reach of the cell: asked once, and only for a fixed wall
+    int near_wall   = -1; // whether a wall particle is, asked once, for a fluid particle with the walls' normals
     for (PetscInt s = cl->start[c]; s < cl->start[c + 1]; s++) {
       const PetscInt i = cl->order[s];
       if (i >= nown) continue; // ghosts get their RHS on their owner
@@ -249,7 +254,9 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
         PetscInt n = CellListNeighbours(cl, s, c, ph->kernel.support2, nb, bx, by, bz, br2);
         if (KindIsFixedWall(kindi)) n = DropWalls(w->kind, n, nb, bx, by, bz, br2); // fixed walls: no relative motion
         np += n;
-        NeighbourSumOf(ph, w, s, RhsFlows(w, s), n, nb, bx, by, bz, br2, &sum);
+        const bool fluid = RhsFlows(w, s);
+        if (fluid && w->normal && near_wall < 0) near_wall = CellListAnyNear(cl, w->wall_cell, c);
+        NeighbourSumOf(ph, w, s, fluid, fluid && w->normal && near_wall > 0, n, nb, bx, by, bz, br2, &sum);
       }
       amax  = PetscMax(amax, FinishParticle(rhs, st, cl, i, s, t, sum, &f[STATE_DOF * i]));
       cmax  = PetscMax(cmax, std::fabs(w->c[s]));
@@ -280,10 +287,12 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   PetscCall(HaloUpdateBegin(halo, u));
   PetscCall(HaloUpdateEnd(halo, u));
   PetscCall(CellListBuild(cl, rhs->dom, st->n, u, st->gid, halo->n, halo->state, halo->gid, STATE_DOF));
-  PetscCall(RhsWorkReserve(w, cl->np, cl->ncell));
+  PetscCall(RhsWorkReserve(w, cl->np, cl->ncell, rhs->bnd->normals));
   Gather(rhs, st, halo, cl, u);
-  // A fixed wall particle with no moving particle in reach has nothing to compute.
+  // A fixed wall particle with no moving particle in reach has nothing to compute; a fluid
+  // particle with no wall in reach needs no normals.
   CellListFlagCells(cl, w->active, [&](PetscInt s) { return !KindIsFixedWall(w->kind[s]); });
+  if (w->wall_cell) CellListFlagCells(cl, w->wall_cell, [&](PetscInt s) { return KindIsWall(w->kind[s]); });
   PetscCall(NeighbourListsReserve(&w->lists, CellListMaxCandidates(cl)));
   PetscCall(BodiesKinematics(rhs->bodies, st, u)); // before the walls' densities: mdbc turns the bodies' ghost nodes
   PetscCall(BoundaryApply(rhs->bnd, rhs->ph, rhs->laws, rhs->dom, cl, halo, st->n, st->group, st->x0, st->m, t, w->rho, w->c, w->P, w->V, w->kind, &w->lists));

@@ -15,6 +15,7 @@ typedef struct {
   KindCode  *kind;
   const PetscReal *normal; // the walls' unit normals (BoundaryNormals), or NULL without -sph_wall_friction below 1
   bool      *active;    // per local cell (a byte: there are more cells than particles): holds a particle that is not a fixed wall
+  bool      *wall_cell; // per local cell, with the walls' normals only: holds a wall particle
   PetscInt   ncell_cap; // cells active has room for
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
 } RhsWork;
