@@ -72,8 +72,13 @@ foreach(run "laminar;couette;" "friction1;couette;${COUETTE_2D_AV};-sph_wall_fri
   add_test(NAME physics_couette_2d_${name} COMMAND ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate.py profile couette_2d_${name} --flow ${flow} --d 1e-3 --dp 5e-5 --U 1e-4 --plot couette_2d_${name}/profile.png)
   set_tests_properties(physics_couette_2d_${name} PROPERTIES FIXTURES_REQUIRED couette_2d_${name})
 endforeach()
-# The walls' normals across ranks and with a turning wall: 1 against 3 ranks, bitwise.
+# The walls' normals across ranks, threads, a restart and with a turning wall: 1 against 3
+# ranks and 2 threads against 1, a restart on 3 ranks against 2 straight, bitwise.
 sph_mpi_test(physics_parallel_wall_friction_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -sph_wall_friction 0.5 -test_dir physics_parallel_wall_friction_np3)
+sph_mpi_test(physics_parallel_wall_friction_threads2_np1 1 $<TARGET_FILE:test_parallel> ${SMALL_DAM} -sph_wall_friction 0.5 -test_threads 2 -test_dir physics_parallel_wall_friction_threads2_np1)
+set_tests_properties(physics_parallel_wall_friction_threads2_np1 PROPERTIES PROCESSORS 2)
+add_test(NAME physics_restart_wall_friction_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir physics_restart_wall_friction -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE} -sph_wall_friction 0.5)
+set_tests_properties(physics_restart_wall_friction_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 sph_mpi_test(physics_parallel_wall_friction_stirrer_np3 3 $<TARGET_FILE:test_parallel> ${STIRRER} -sph_wall_friction 0 -test_dir physics_parallel_wall_friction_stirrer_np3)
 
 # Bad periodic setups stop the run with a message naming the option.
