@@ -59,7 +59,7 @@ foreach(np 1 3)
 endforeach()
 
 # The 2D Couette flow of cases/couette_2d.opts by the laminar viscosity (as above); then driven by
-# the artificial viscosity alone (alpha = 2, c0 = 0.1 m/s: nu = alpha h c0/8 = 2.5e-6 m^2/s in 2D,
+# the artificial viscosity alone (alpha = 2, c0 = 0.1 m/s: nu = alpha h c0/8 = 1.75e-6 m^2/s in 2D at h = 1.4 dp,
 # the transient gone by t = 1 s) against the wall friction factor [26]: -sph_wall_friction 1
 # gives the no-slip line u = U z/d, 0 a plate without shear stress that leaves the water at rest
 # (--flow slip: u = 0), each within 2 % of U.
