@@ -4,7 +4,7 @@
 #include "sph/space.h"
 #include <vector>
 
-static PetscErrorCode DomainSetUpLayout(Domain *dom);
+static PetscErrorCode DomainSetUpLayout(Domain *dom, DM da);
 
 // The DMDA of n cells per axis on P ranks per axis (PETSC_DECIDE) with l[d] cells per rank (or
 // NULL): 3D, or in 2D over x and z (the DMDA's second axis).
@@ -19,16 +19,16 @@ static PetscErrorCode DomainCreateDA(MPI_Comm comm, PetscInt dim, const PetscInt
 
 // The DMDA's cells, ranks, this rank's corner and size, and the cells per rank, along x, y, z
 // (in 2D one cell and one rank across y).
-static PetscErrorCode DomainGetDA(const Domain *dom, PetscInt n[3], PetscInt P[3], PetscInt xs[3], PetscInt xm[3], const PetscInt *l[3])
+static PetscErrorCode DomainGetDA(const Domain *dom, DM da, PetscInt n[3], PetscInt P[3], PetscInt xs[3], PetscInt xm[3], const PetscInt *l[3])
 {
   static const PetscInt one = 1;
   PetscInt              a[3], p[3], s[3], m[3];
   const PetscInt       *r[3];
 
   PetscFunctionBeginUser;
-  PetscCall(DMDAGetInfo(dom->da, NULL, &a[0], &a[1], &a[2], &p[0], &p[1], &p[2], NULL, NULL, NULL, NULL, NULL, NULL));
-  PetscCall(DMDAGetOwnershipRanges(dom->da, &r[0], &r[1], &r[2]));
-  PetscCall(DMDAGetCorners(dom->da, &s[0], &s[1], &s[2], &m[0], &m[1], &m[2]));
+  PetscCall(DMDAGetInfo(da, NULL, &a[0], &a[1], &a[2], &p[0], &p[1], &p[2], NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(da, &r[0], &r[1], &r[2]));
+  PetscCall(DMDAGetCorners(da, &s[0], &s[1], &s[2], &m[0], &m[1], &m[2]));
   const PetscInt map[3] = {0, dom->dim == 3 ? 1 : -1, dom->dim == 3 ? 2 : 1}; // the DMDA's axis of x, y, z
   for (PetscInt d = 0; d < 3; d++) {
     const PetscInt e = map[d];
@@ -76,6 +76,7 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
   PetscMPIInt size;
   PetscInt    n[3];
   PetscBool   set = PETSC_FALSE, flg;
+  DM          da;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
@@ -88,32 +89,33 @@ PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscRea
   }
   const PetscInt decide[3] = {PETSC_DECIDE, PETSC_DECIDE, PETSC_DECIDE};
   PetscInt *const none[3]  = {NULL, NULL, NULL};
-  PetscCall(DomainCreateDA(comm, dom->dim, n, decide, none, &dom->da));
+  dom->comm                = comm;
+  PetscCall(DomainCreateDA(comm, dom->dim, n, decide, none, &da));
   // Slices along x by default; -da_processors_x/y/z choose any other layout.
   for (const char *opt : {"-da_processors_x", "-da_processors_y", "-da_processors_z"}) {
     PetscCall(PetscOptionsHasName(NULL, NULL, opt, &flg));
     set = (PetscBool)(set || flg);
   }
-  if (!set && n[0] >= size) PetscCall(DMDASetNumProcs(dom->da, size, 1, 1));
-  PetscCall(DMSetFromOptions(dom->da));
-  PetscCall(DMSetUp(dom->da));
+  if (!set && n[0] >= size) PetscCall(DMDASetNumProcs(da, size, 1, 1));
+  PetscCall(DMSetFromOptions(da));
+  PetscCall(DMSetUp(da));
   dom->cellmin = cellmin;
-  PetscCall(DomainSetUpLayout(dom));
+  PetscCall(DomainSetUpLayout(dom, da));
+  PetscCall(DMDestroy(&da));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 // Reads the decomposition off the DMDA: who owns which cells, and this rank's box.
-static PetscErrorCode DomainSetUpLayout(Domain *dom)
+static PetscErrorCode DomainSetUpLayout(Domain *dom, DM da)
 {
-  MPI_Comm        comm;
+  MPI_Comm        comm = dom->comm;
   PetscMPIInt     rank;
   PetscInt        n[3], P[3], xs[3], xm[3], pc[3];
   const PetscInt *l[3];
 
   PetscFunctionBeginUser;
-  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(DomainGetDA(dom, n, P, xs, xm, l));
+  PetscCall(DomainGetDA(dom, da, n, P, xs, xm, l));
   for (PetscInt d = 0; d < 3; d++) {
     const PetscReal lo = dom->lo[d], hi = dom->hi[d];
     dom->n[d]          = n[d];
@@ -142,12 +144,11 @@ static PetscErrorCode DomainSetUpLayout(Domain *dom)
 
 PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kind[], PetscReal *imbalance)
 {
-  MPI_Comm    comm;
+  MPI_Comm    comm = dom->comm;
   PetscMPIInt size;
   PetscReal   w = 0, wmax, wsum;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   for (PetscInt i = 0; i < n; i++) w += KindIsFixedWall(kind[i]) ? dom->wall_weight : 1.0;
   PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, comm));
@@ -158,11 +159,10 @@ PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kin
 
 PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], PetscInt stride, const PetscInt kind[])
 {
-  MPI_Comm comm;
+  MPI_Comm comm    = dom->comm;
   PetscInt *l[3] = {NULL, NULL, NULL};
 
   PetscFunctionBeginUser;
-  PetscCall(PetscObjectGetComm((PetscObject)dom->da, &comm));
   // Along each split direction, cut the cells where the cumulative work reaches equal shares
   // (a product of 1D cuts: slabs exactly, boxes approximately).
   for (PetscInt d = 0; d < 3; d++) {
@@ -188,10 +188,9 @@ PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], Petsc
   const PetscInt P[3] = {dom->P[0], dom->P[1], dom->P[2]};
   PetscCall(DomainCreateDA(comm, dom->dim, dom->n, P, l, &da));
   PetscCall(DMSetUp(da));
-  PetscCall(DMDestroy(&dom->da));
-  dom->da = da;
   for (PetscInt d = 0; d < 3; d++) PetscCall(PetscFree(l[d]));
-  PetscCall(DomainSetUpLayout(dom));
+  PetscCall(DomainSetUpLayout(dom, da));
+  PetscCall(DMDestroy(&da));
   dom->rebalances++;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -203,7 +202,6 @@ PetscErrorCode DomainDestroy(Domain *dom)
     PetscCall(PetscFree(dom->proc_of[d]));
     PetscCall(PetscFree(dom->start[d]));
   }
-  PetscCall(DMDestroy(&dom->da));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The cell grid (a DMDA whose cells are at least the kernel support wide) and the domain
-// decomposition it gives: each rank owns a box of cells and the particles inside it.
+// The cell grid (cells at least the kernel support wide) and its decomposition, which a DMDA
+// gives: each rank owns a box of cells and the particles inside it.
 #include <petscdmda.h>
 #include "sph/checkpoint.h"
 #include "sph/state.h"
@@ -12,7 +12,8 @@ extern const char *const OutsidePolicies[];
 
 typedef struct {
   PetscInt    dim;           // -sph_dim: in 2D one cell across y, and the DMDA is 2D over x and z
-  DM          da;            // DMDA, one dof, stencil width 0: only its layout is used
+  MPI_Comm    comm;          // the ranks of the decomposition (the DMDA that made it is gone: it held
+                             // some 11 bytes per cell, 30 per particle in a fine 2D run)
   PetscReal   lo[3], hi[3];  // the global box [m]
   PetscReal   cell[3];       // cell edge in each direction (>= kernel support)
   PetscInt    n[3];          // cells in each direction
@@ -34,8 +35,8 @@ typedef struct {
 
 // Reads -sph_outside, -sph_balance*, -sph_domain and -sph_periodic.
 PetscErrorCode DomainSetFromOptions(MPI_Comm comm, PetscInt dim, Domain *dom);
-// Builds the DMDA over [lo, hi] with cells >= cellmin (after DomainSetFromOptions); reads
-// -da_processors_*. In 2D the y range is one cell about y = 0, and the DMDA's second axis is z
+// Decomposes [lo, hi] into cells >= cellmin by a DMDA (after DomainSetFromOptions); reads
+// -da_processors_* and -da_grid_*. In 2D the y range is one cell about y = 0, and the DMDA's second axis is z
 // (-da_processors_y, -da_grid_y).
 PetscErrorCode DomainCreate(MPI_Comm comm, const PetscReal lo[3], const PetscReal hi[3], PetscReal cellmin, Domain *dom);
 PetscErrorCode DomainDestroy(Domain *dom);
