@@ -12,8 +12,8 @@ extern const char *const OutsidePolicies[];
 
 typedef struct {
   PetscInt    dim;           // -sph_dim: in 2D one cell across y, and the DMDA is 2D over x and z
-  MPI_Comm    comm;          // the ranks of the decomposition (the DMDA that made it is gone: it held
-                             // some 11 bytes per cell, 30 per particle in a fine 2D run)
+  MPI_Comm    comm;          // the ranks of the decomposition; the DMDA that makes it is destroyed once
+                             // read (it holds about 11 bytes per cell, 22 per particle in a fine 2D run)
   PetscReal   lo[3], hi[3];  // the global box [m]
   PetscReal   cell[3];       // cell edge in each direction (>= kernel support)
   PetscInt    n[3];          // cells in each direction
