@@ -77,8 +77,9 @@ static PetscErrorCode InitialVelocities(const Bodies *bo, DM sw)
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
     if (f.kind[i] != KIND_FLOATING) continue;
-    PetscReal x[3], a[3];
-    RigidEvaluate(&bo->body[bo->of_group[f.group[i]]].rm, &f.x0[3 * i], x, &f.u[STATE_DOF * i + STATE_V], a);
+    PetscReal x[3], v[3], a[3];
+    RigidEvaluate(&bo->body[bo->of_group[f.group[i]]].rm, &f.x0[3 * i], x, v, a);
+    StateVecSet(f.lay.dim, &f.u[f.lay.dof * i + f.lay.v], v);
   }
   PetscCall(ParticlesRestoreFields(sw, &f));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -240,11 +241,10 @@ PetscErrorCode BodiesKinematics(Bodies *bo, const State *st, const PetscReal u[]
   PetscFunctionBeginUser;
   if (!bo->n) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(GatherBodies(bo, st, 9, [&](PetscInt i, PetscReal *r) {
-    for (PetscInt d = 0; d < 3; d++) {
-      r[d]     = u[STATE_DOF * i + STATE_X + d];
-      r[3 + d] = u[STATE_DOF * i + STATE_V + d];
-      r[6 + d] = st->x0[3 * i + d];
-    }
+    const PetscReal *ui = &u[st->lay.dof * i];
+    StateVecGet(st->lay.dim, ui, r);
+    StateVecGet(st->lay.dim, &ui[st->lay.v], r + 3);
+    for (PetscInt d = 0; d < 3; d++) r[6 + d] = st->x0[3 * i + d];
     return true;
   }));
   PetscCallMPI(MPI_Comm_rank(st->comm, &rank));
@@ -366,8 +366,10 @@ void BodiesRates(const Bodies *bo, const State *st, PetscReal f[])
   if (!bo->n) return;
   for (PetscInt i = 0; i < st->n; i++) {
     if (st->kind[i] != KIND_FLOATING) continue;
-    PetscReal x[3];
-    RigidEvaluate(&bo->body[bo->of_group[st->group[i]]].rm, &st->x0[3 * i], x, &f[STATE_DOF * i + STATE_X], &f[STATE_DOF * i + STATE_V]);
+    PetscReal x[3], v[3], a[3];
+    RigidEvaluate(&bo->body[bo->of_group[st->group[i]]].rm, &st->x0[3 * i], x, v, a);
+    StateVecSet(st->lay.dim, &f[st->lay.dof * i], v);
+    StateVecSet(st->lay.dim, &f[st->lay.dof * i + st->lay.v], a);
   }
 }
 

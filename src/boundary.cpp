@@ -83,7 +83,9 @@ PetscErrorCode BoundaryGhostNodeBox(const Boundary *bnd, DM sw, PetscReal suppor
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < n; i++) {
     if (!KindIsWall(kind[i])) continue;
-    const PetscReal *o = &f.ghost[3 * i], *x = &u[STATE_DOF * i + STATE_X], o2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    const PetscReal *o = &f.ghost[3 * i], o2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    PetscReal        x[3];
+    StateVecGet(f.lay.dim, &u[f.lay.dof * i], x);
     if (o2 == 0 || o2 > reach2) continue; // as BoundaryApply: no fit
     const bool      fixed = KindIsFixedWall(kind[i]);
     const PetscReal r     = std::sqrt(o2);

@@ -157,7 +157,7 @@ PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kin
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], PetscInt stride, const PetscInt kind[])
+PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal u[], const StateLayout &lay, const PetscInt kind[])
 {
   MPI_Comm comm    = dom->comm;
   PetscInt *l[3] = {NULL, NULL, NULL};
@@ -166,10 +166,10 @@ PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], Petsc
   // Along each split direction, cut the cells where the cumulative work reaches equal shares
   // (a product of 1D cuts: slabs exactly, boxes approximately).
   for (PetscInt d = 0; d < 3; d++) {
-    const PetscInt P = dom->P[d], nc = dom->n[d];
+    const PetscInt P = dom->P[d], nc = dom->n[d], comp = StateAxis(lay.dim, d); // none: y in 2D, one cell
     PetscCall(PetscCalloc1(P, &l[d]));
     std::vector<PetscReal> h(nc, 0.0);
-    for (PetscInt i = 0; i < n; i++) h[DomainCellIndex(dom, d, x[stride * i + d])] += KindIsFixedWall(kind[i]) ? dom->wall_weight : 1.0;
+    for (PetscInt i = 0; i < n; i++) h[comp < 0 ? 0 : DomainCellIndex(dom, d, u[lay.dof * i + comp])] += KindIsFixedWall(kind[i]) ? dom->wall_weight : 1.0;
     PetscCall(MPIU_Allreduce(MPI_IN_PLACE, h.data(), (PetscMPIInt)nc, MPIU_REAL, MPI_SUM, comm));
     PetscReal total = 0, cum = 0;
     for (PetscInt c = 0; c < nc; c++) total += h[c];
@@ -233,7 +233,9 @@ static PetscErrorCode DomainMigrateInBlocks(const Domain *dom, DM sw)
     left                = 0;
     PetscCall(ParticlesGetFields(sw, &f));
     for (PetscInt i = 0; i < f.n; i++) {
-      const PetscMPIInt owner = DomainOwner(dom, &f.u[STATE_DOF * i + STATE_X]);
+      PetscReal x[3];
+      StateVecGet(f.lay.dim, &f.u[f.lay.dof * i], x);
+      const PetscMPIInt owner = DomainOwner(dom, x);
       const bool        now   = owner != rank && sent < MIGRATE_BLOCK;
       sent += now;
       left += owner != rank && !now;
@@ -258,14 +260,17 @@ PetscErrorCode DomainMigrate(Domain *dom, DM sw, PetscInt step, PetscReal time)
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
-    PetscReal *x = &f.u[STATE_DOF * i + STATE_X];
+    PetscReal *ui = &f.u[f.lay.dof * i], x[3], v[3];
+    StateVecGet(f.lay.dim, ui, x);
     DomainWrap(dom, x);
+    StateVecSet(f.lay.dim, ui, x);
     if (DomainInside(dom, x)) {
       f.rank[i] = 0; // kept: DomainMigrateInBlocks sends it to its owner
     } else {
       f.rank[i] = -1;
+      StateVecGet(f.lay.dim, &ui[f.lay.v], v);
       if (shown++ < max_shown)
-        PetscCall(PetscSynchronizedPrintf(comm, "particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") left the domain at step %" PetscInt_FMT ", t = %g s: position (%g, %g, %g), velocity (%g, %g, %g)\n", f.gid[i], f.kind[i], step, (double)time, (double)x[0], (double)x[1], (double)x[2], (double)f.u[STATE_DOF * i + STATE_V], (double)f.u[STATE_DOF * i + STATE_V + 1], (double)f.u[STATE_DOF * i + STATE_V + 2]));
+        PetscCall(PetscSynchronizedPrintf(comm, "particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") left the domain at step %" PetscInt_FMT ", t = %g s: position (%g, %g, %g), velocity (%g, %g, %g)\n", f.gid[i], f.kind[i], step, (double)time, (double)x[0], (double)x[1], (double)x[2], (double)v[0], (double)v[1], (double)v[2]));
       nout++;
       nbody[0] += f.kind[i] == KIND_FLOATING;
     }

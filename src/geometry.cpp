@@ -448,19 +448,21 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
   for (PetscInt i = 0; i < pf.n; i++) {
     const Site           &s = mine[i];
     const GeometryObject *o = &geo->obj[s.group];
-    PetscReal             x[3], a[3];
+    const StateLayout     lay = pf.lay;
+    PetscReal             x[3], v[3], a[3];
     ParticlesZero(&pf, i);
     // A moving wall starts with its law's velocity; MotionEvaluate gives x = x0 at t = 0.
-    PetscReal *ui = &pf.u[STATE_DOF * i];
-    MotionEvaluate(&o->motion, s.x, 0, x, &ui[STATE_V], a);
-    for (PetscInt d = 0; d < 3; d++) ui[STATE_X + d] = s.x[d];
+    PetscReal *ui = &pf.u[lay.dof * i];
+    MotionEvaluate(&o->motion, s.x, 0, x, v, a);
+    StateVecSet(lay.dim, ui, s.x);
+    StateVecSet(lay.dim, &ui[lay.v], v);
     if (pf.x0) PetscCall(PetscArraycpy(&pf.x0[3 * i], s.x, 3));
     // A face is a seam only where the object spans the period: a body inside a periodic flow has faces.
     PetscBool seam[3];
     for (PetscInt d = 0; d < 3; d++) seam[d] = (PetscBool)(dom->periodic[d] && o->pbox[d] <= dom->lo[d] + 0.5 * geo->dp && o->pbox[d + 3] >= dom->hi[d] - 0.5 * geo->dp);
     if (pf.ghost) GeometryGhostOffset(geo, s.group, seam, s.x, &pf.ghost[3 * i]);
-    ui[STATE_RHO] = PhysicsDensity(ph, HydrostaticPressure(geo, ph, s.group, s.x));
-    pf.m[i]     = PhysicsParticleMass(ph, ui[STATE_RHO], geo->dp);
+    ui[lay.rho] = PhysicsDensity(ph, HydrostaticPressure(geo, ph, s.group, s.x));
+    pf.m[i]     = PhysicsParticleMass(ph, ui[lay.rho], geo->dp);
     pf.kind[i]  = o->kind;
     pf.group[i] = s.group;
     pf.gid[i]   = s.gid;

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <vector>
 
-PetscErrorCode HaloCreate(Halo *halo, PetscReal width, PetscReal near)
+PetscErrorCode HaloCreate(Halo *halo, const StateLayout &lay, PetscReal width, PetscReal near)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(halo, sizeof(*halo)));
+  halo->lay   = lay;
   halo->width = width;
   halo->near  = near;
-  PetscCallMPI(MPI_Type_contiguous(STATE_DOF, MPIU_REAL, &halo->unit));
+  PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)lay.dof, MPIU_REAL, &halo->unit));
   PetscCallMPI(MPI_Type_commit(&halo->unit));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -36,7 +37,10 @@ static void ShiftOf(const Domain *dom, PetscInt code, PetscReal shift[3])
 static void HaloShiftImages(Halo *halo)
 {
   for (PetscInt k = 0; k < halo->nimage; k++)
-    for (PetscInt d = 0; d < 3; d++) halo->state[STATE_DOF * halo->image[k] + STATE_X + d] += halo->shift[3 * k + d];
+    for (PetscInt d = 0; d < 3; d++) {
+      const PetscInt c = StateAxis(halo->lay.dim, d); // none for y in 2D, which has no period
+      if (c >= 0) halo->state[halo->lay.dof * halo->image[k] + c] += halo->shift[3 * k + d];
+    }
 }
 
 // Box of the process at coordinates p (one along each direction).
@@ -63,7 +67,8 @@ static void HaloFindSends(const Halo *halo, const Domain *dom, PetscMPIInt rank,
   const PetscReal w2 = halo->near * halo->near;
   sends.clear();
   for (PetscInt i = 0; i < nown; i++) {
-    const PetscReal *x0 = &u[STATE_DOF * i + STATE_X];
+    PetscReal        x0[3];
+    StateVecGet(halo->lay.dim, &u[halo->lay.dof * i], x0);
     PetscInt         smin[3], smax[3], s[3];
     for (PetscInt d = 0; d < 3; d++) {
       smin[d] = dom->periodic[d] && dom->hi[d] - x0[d] < halo->width ? -1 : 0; // image one period down
@@ -188,7 +193,7 @@ static PetscErrorCode HaloFill(Halo *halo, PetscInt nghost, const PetscReal u[],
   if (StateGrow(nghost, &cap)) {
     PetscCall(PetscFree5(halo->state, halo->m, halo->kind, halo->group, halo->gid));
     halo->cap = cap;
-    PetscCall(PetscMalloc5(STATE_DOF * halo->cap, &halo->state, halo->cap, &halo->m, halo->cap, &halo->kind, halo->cap, &halo->group, halo->cap, &halo->gid));
+    PetscCall(PetscMalloc5(halo->lay.dof * halo->cap, &halo->state, halo->cap, &halo->m, halo->cap, &halo->kind, halo->cap, &halo->group, halo->cap, &halo->gid));
   }
   halo->n = nghost;
   PetscCall(PetscSFBcastBegin(halo->sf, MPIU_REAL, m, halo->m, MPI_REPLACE));

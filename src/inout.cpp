@@ -207,7 +207,11 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt k = 0; k < io->ninlet; k++) {
     PetscInt inside = 0;
-    for (PetscInt i = 0; i < f.n; i++) inside += InOutInBox(io->inlet[k].box, &f.u[STATE_DOF * i + STATE_X], -SHAPE_SITE_TOL * geo->dp);
+    for (PetscInt i = 0; i < f.n; i++) {
+      PetscReal x[3];
+      StateVecGet(f.lay.dim, &f.u[f.lay.dof * i], x);
+      inside += InOutInBox(io->inlet[k].box, x, -SHAPE_SITE_TOL * geo->dp);
+    }
     PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &inside, 1, MPIU_INT, MPI_SUM, comm));
     PetscCheck(!inside, comm, SPH_ERR_INPUT, "inlet %s: %" PetscInt_FMT " particles of the case's objects lie in its box, where its buffer goes", io->inlet[k].name, inside);
   }
@@ -234,14 +238,16 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
   for (size_t s = 0; s < mine.size(); s++) {
     const PetscInt i = n0 + (PetscInt)s;
     const Inlet   *in = &io->inlet[mine[s].k];
-    PetscReal      x[3], a[3];
+    PetscReal      x[3], v[3], a[3];
     ParticlesZero(&f, i);
-    PetscReal *ui = &f.u[STATE_DOF * i];
-    MotionEvaluate(&in->motion, mine[s].x, 0, x, &ui[STATE_V], a);
-    for (PetscInt d = 0; d < 3; d++) ui[STATE_X + d] = f.x0[3 * i + d] = mine[s].x[d];
+    PetscReal *ui = &f.u[f.lay.dof * i];
+    MotionEvaluate(&in->motion, mine[s].x, 0, x, v, a);
+    StateVecSet(f.lay.dim, ui, mine[s].x);
+    StateVecSet(f.lay.dim, &ui[f.lay.v], v);
+    for (PetscInt d = 0; d < 3; d++) f.x0[3 * i + d] = mine[s].x[d];
     // Hydrostatic below the buffer's top, as a fluid object is below its own.
-    ui[STATE_RHO] = PhysicsDensity(ph, PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2])));
-    f.m[i]     = PhysicsParticleMass(ph, ui[STATE_RHO], geo->dp);
+    ui[f.lay.rho] = PhysicsDensity(ph, PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2])));
+    f.m[i]     = PhysicsParticleMass(ph, ui[f.lay.rho], geo->dp);
     f.kind[i]  = KIND_INLET;
     f.group[i] = io->group0 + mine[s].k;
     f.gid[i]   = mine[s].gid;

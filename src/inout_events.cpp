@@ -33,8 +33,11 @@ PetscErrorCode InOutDue(const InOut *io, const State *st, PetscReal *due)
   *due = 0;
   if (!io->ninlet && !io->noutlet) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(VecGetArrayRead(st->U, &u));
-  for (PetscInt i = 0; i < st->n && !*due; i++)
-    if (EventOf(io, st->kind[i], st->group[i], &u[STATE_DOF * i + STATE_X]) != EVENT_NONE) *due = 1;
+  for (PetscInt i = 0; i < st->n && !*due; i++) {
+    PetscReal x[3];
+    StateVecGet(st->lay.dim, &u[st->lay.dof * i], x);
+    if (EventOf(io, st->kind[i], st->group[i], x) != EVENT_NONE) *due = 1;
+  }
   PetscCall(VecRestoreArrayRead(st->U, &u));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -64,7 +67,7 @@ static PetscErrorCode TallyState(const State *st, PetscReal t[5])
 
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(st->U, &u));
-  PetscCall(Tally(st->comm, st->n, &u[STATE_RHO], STATE_DOF, st->m, st->kind, t));
+  PetscCall(Tally(st->comm, st->n, &u[st->lay.rho], st->lay.dof, st->m, st->kind, t));
   PetscCall(VecRestoreArrayRead(st->U, &u));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -96,18 +99,21 @@ static PetscErrorCode ClassifyEvents(const InOut *io, DM sw, std::vector<Spawn> 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
-    const PetscReal *ui    = &f.u[STATE_DOF * i], *x = &ui[STATE_X];
-    const Event      event = EventOf(io, f.kind[i], f.group[i], x);
+    const PetscReal *ui = &f.u[f.lay.dof * i];
+    PetscReal        x[3], v[3];
+    StateVecGet(f.lay.dim, ui, x);
+    StateVecGet(f.lay.dim, &ui[f.lay.v], v);
+    const Event event = EventOf(io, f.kind[i], f.group[i], x);
     if (event == EVENT_INJECT) {
       const Inlet *in = &io->inlet[f.group[i] - io->group0];
       // Its successor enters the buffer one buffer depth upstream, on the same law (initial
       // position shifted as well), with its velocity and density.
-      Spawn s = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, ui[STATE_RHO], f.m[i], f.group[i], f.gid[i]};
+      Spawn s = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, ui[f.lay.rho], f.m[i], f.group[i], f.gid[i]};
       for (PetscInt d = 0; d < 3; d++) {
         const PetscReal back = d == in->axis ? in->sign * in->shift : 0;
         s.x[d]               = x[d] - back;
         s.x0[d]              = f.x0[3 * i + d] - back;
-        s.v[d]               = ui[STATE_V + d];
+        s.v[d]               = v[d];
       }
       spawn.push_back(s);
       f.kind[i] = KIND_FLUID;
@@ -148,13 +154,11 @@ static PetscErrorCode AddSpawned(const InOut *io, DM sw, const std::vector<Spawn
     const Spawn   &p = spawn[s];
     const PetscInt i = n0 + s;
     ParticlesZero(&f, i);
-    PetscReal *ui = &f.u[STATE_DOF * i];
-    for (PetscInt d = 0; d < 3; d++) {
-      ui[STATE_X + d] = p.x[d];
-      f.x0[3 * i + d] = p.x0[d];
-      ui[STATE_V + d] = p.v[d];
-    }
-    ui[STATE_RHO] = p.rho;
+    PetscReal *ui = &f.u[f.lay.dof * i];
+    StateVecSet(f.lay.dim, ui, p.x);
+    StateVecSet(f.lay.dim, &ui[f.lay.v], p.v);
+    for (PetscInt d = 0; d < 3; d++) f.x0[3 * i + d] = p.x0[d];
+    ui[f.lay.rho] = p.rho;
     f.m[i]     = p.m;
     f.kind[i]  = KIND_INLET;
     f.group[i] = p.group;
@@ -190,7 +194,7 @@ PetscErrorCode InOutApply(InOut *io, DM sw, PetscInt step, PetscReal t)
     ParticleFields f;
     PetscReal      tally[5];
     PetscCall(ParticlesGetFields(sw, &f));
-    PetscCall(Tally(comm, f.n, &f.u[STATE_RHO], STATE_DOF, f.m, f.kind, tally));
+    PetscCall(Tally(comm, f.n, &f.u[f.lay.rho], f.lay.dof, f.m, f.kind, tally));
     PetscCall(ParticlesRestoreFields(sw, &f));
     PetscCall(WriteRow(io, step, t, tally));
   }

@@ -47,13 +47,13 @@ PetscErrorCode MonitorStart(Monitor *mon, PetscInt step, PetscReal t)
 }
 
 // Why a particle's state is unacceptable (0: it is fine).
-static int BadState(const Monitor *mon, const Physics *ph, const PetscReal *ui)
+static int BadState(const Monitor *mon, const Physics *ph, const StateLayout &lay, const PetscReal *ui)
 {
-  const PetscReal *v  = &ui[STATE_V];
-  const PetscReal  v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  for (PetscInt c = 0; c < STATE_DOF; c++)
+  PetscReal v2 = 0;
+  for (PetscInt d = 0; d < lay.dim; d++) v2 += ui[lay.v + d] * ui[lay.v + d];
+  for (PetscInt c = 0; c < lay.dof; c++)
     if (!std::isfinite(ui[c])) return 1;
-  if (std::fabs(ui[STATE_RHO] / ph->rho0 - 1) > mon->max_density_change) return 2;
+  if (std::fabs(ui[lay.rho] / ph->rho0 - 1) > mon->max_density_change) return 2;
   if (v2 > mon->max_speed * mon->max_speed * ph->c0 * ph->c0) return 3;
   return 0;
 }
@@ -67,8 +67,11 @@ static PetscErrorCode BadParticleMessage(const State *st, const StepInfo *info, 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(st->comm, &rank));
   if (rank == who) {
-    const PetscReal *ui = &u[STATE_DOF * bad];
-    PetscCall(PetscSNPrintf(msg, len, "the run failed at step %" PetscInt_FMT ", t = %g s: particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") has %s: position (%g, %g, %g), velocity (%g, %g, %g), density %g; try a smaller -sph_cfl or -sph_dt", info->step, (double)info->t, st->gid[bad], st->kind[bad], why[reason], (double)ui[0], (double)ui[1], (double)ui[2], (double)ui[3], (double)ui[4], (double)ui[5], (double)ui[6]));
+    const StateLayout lay = st->lay;
+    PetscReal         x[3], v[3];
+    StateVecGet(lay.dim, &u[lay.dof * bad], x);
+    StateVecGet(lay.dim, &u[lay.dof * bad + lay.v], v);
+    PetscCall(PetscSNPrintf(msg, len, "the run failed at step %" PetscInt_FMT ", t = %g s: particle %" PetscInt64_FMT " (kind %" PetscInt_FMT ") has %s: position (%g, %g, %g), velocity (%g, %g, %g), density %g; try a smaller -sph_cfl or -sph_dt", info->step, (double)info->t, st->gid[bad], st->kind[bad], why[reason], (double)x[0], (double)x[1], (double)x[2], (double)v[0], (double)v[1], (double)v[2], (double)u[lay.dof * bad + lay.rho]));
   }
   PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)len, MPI_CHAR, who, st->comm));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -90,14 +93,14 @@ PetscErrorCode MonitorCheckStep(Monitor *mon, const State *st, const Physics *ph
   PetscCall(PetscTime(&now));
   PetscCall(VecGetArrayRead(st->U, &u));
   for (PetscInt i = 0; i < st->n; i++) {
-    const PetscReal *ui = &u[STATE_DOF * i];
+    const PetscReal *ui = &u[st->lay.dof * i];
     PetscReal        d2 = 0;
-    for (PetscInt d = 0; d < 3; d++) {
-      const PetscReal e = ui[STATE_X + d] - (PetscReal)st->xref[3 * i + d];
+    for (PetscInt d = 0; d < st->lay.dim; d++) {
+      const PetscReal e = ui[d] - (PetscReal)st->xref[st->lay.dim * i + d];
       d2 += e * e;
     }
     loc.displacement2 = PetscMax(loc.displacement2, d2);
-    if (bad < 0 && (reason = BadState(mon, ph, ui))) bad = i;
+    if (bad < 0 && (reason = BadState(mon, ph, st->lay, ui))) bad = i;
   }
   if (bad >= 0) loc.bad_rank = size - rank; // the lowest rank with a bad particle reports it
   if (rank == 0) {

@@ -83,9 +83,10 @@ PetscErrorCode CellListReserve(CellList *cl, PetscInt np)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida, PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride)
+PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt dim, PetscInt stride, PetscInt na, const PetscReal *xa, const PetscInt64 *gida, PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb)
 {
-  const PetscInt np = na + nb;
+  const PetscInt np       = na + nb;
+  const auto     position = [&](PetscInt i, PetscReal x[3]) { StateVecGet(dim, i < na ? xa + i * stride : xb + (i - na) * stride, x); };
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SPH_Neighbours, 0, 0, 0, 0));
@@ -99,8 +100,9 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   PetscInt *start = cl->start, *cellof = (PetscInt *)cl->xs, *order = cl->order;
 #pragma omp parallel for schedule(static)
   for (PetscInt i = 0; i < np; i++) {
-    const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
-    cellof[i]          = CellListCellOf(cl, dom, x);
+    PetscReal x[3];
+    position(i, x);
+    cellof[i] = CellListCellOf(cl, dom, x);
 #pragma omp atomic update
     start[cellof[i] + 1]++;
   }
@@ -131,11 +133,11 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const
   PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap;
 #pragma omp parallel for schedule(static)
   for (PetscInt s = 0; s < np; s++) {
-    const PetscInt   i = order[s];
-    const PetscReal *x = i < na ? xa + i * stride : xb + (i - na) * stride;
-    xs[s]              = x[0];
-    ys[s]              = x[1];
-    zs[s]              = x[2];
+    PetscReal x[3];
+    position(order[s], x);
+    xs[s] = x[0];
+    ys[s] = x[1];
+    zs[s] = x[2];
   }
   PetscCall(PetscLogEventEnd(SPH_Neighbours, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

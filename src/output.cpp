@@ -17,56 +17,70 @@
 // Each field becomes dataset /<name> of shape (N, bs), or (N) for bs = 1, as VecView writes and
 // VecLoad reads it; the state field becomes three, its parts (StateParts).
 
-// A dataset: bs values per particle from offset on in the records of `stride` values of swarm
-// field `field`.
+// A dataset: bs values per particle (a file row) from offset on in the records of `stride`
+// values of swarm field `field`. vdim: 0, or the dimension of a vector the field holds in vdim
+// components (2D: x, z) and the file in bs = 3 (y = 0).
 typedef struct {
   const char *name, *field;
-  PetscInt    bs, offset, stride;
+  PetscInt    bs, offset, stride, vdim;
   int         flags;
 } Dataset;
 
-// Calls visit(Dataset, k) for each dataset of the fields marked `where`, the state's parts first
-// (k: the field's index in ParticleFieldList, -1 for a state part); returns the first error.
+// The field's value that file component b of row r holds (0 for y of a 2D vector).
+template <class T>
+static inline T DatasetValue(const Dataset &ds, const T *v, PetscInt64 r, PetscInt b)
+{
+  const PetscInt c = ds.vdim ? StateAxis(ds.vdim, b) : b;
+  return c < 0 ? (T)0 : v[ds.stride * r + ds.offset + c];
+}
+
+// Calls visit(Dataset, k) for each dataset of the fields marked `where` of a swarm of layout
+// lay, the state's parts first (k: the field's index in ParticleFieldList, -1 for a state
+// part); returns the first error.
 template <class Visit>
-static PetscErrorCode ForEachDataset(int where, Visit visit)
+static PetscErrorCode ForEachDataset(int where, const StateLayout &lay, Visit visit)
 {
   for (const StatePart &sp : StateParts)
     if (sp.flags & where)
-      if (PetscErrorCode e = visit(Dataset{sp.name, FIELD_NAME_u, sp.bs, sp.offset, STATE_DOF, sp.flags}, (PetscInt)-1)) return e;
+      if (PetscErrorCode e = visit(Dataset{sp.name, FIELD_NAME_u, StatePartFileBs(sp), StatePartOffset(sp, lay), lay.dof, sp.part == STATE_PART_RHO ? 0 : lay.dim, sp.flags}, (PetscInt)-1)) return e;
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) {
     const ParticleFieldInfo *fi = &ParticleFieldList[k];
+    const PetscInt           bs = FieldBs(fi->bs, lay);
     if (fi->flags & where)
-      if (PetscErrorCode e = visit(Dataset{fi->name, fi->field, fi->bs, 0, fi->bs, fi->flags}, k)) return e;
+      if (PetscErrorCode e = visit(Dataset{fi->name, fi->field, bs, 0, bs, 0, fi->flags}, k)) return e;
   }
   return PETSC_SUCCESS;
 }
 
-// Rows r0 .. r0 + rows of a field (stride values per particle, of HDF5 memory type mtype), bs
-// values from offset, into out as doubles; with eos, the pressure of the density there (bs 1).
-static void PackRows(const void *data, hid_t mtype, PetscInt stride, PetscInt offset, PetscInt bs, PetscInt64 r0, PetscInt64 rows, const Physics *eos, double *out)
+// Rows r0 .. r0 + rows of dataset ds (of HDF5 memory type mtype) into out as doubles; with eos,
+// the pressure of the density there (bs 1).
+static void PackRows(const void *data, hid_t mtype, const Dataset &ds, PetscInt64 r0, PetscInt64 rows, const Physics *eos, double *out)
 {
-  const auto pack = [&](const auto *v) {
+  const PetscInt bs   = ds.bs;
+  const auto     pack = [&](const auto *v) {
 #pragma omp parallel for schedule(static)
     for (PetscInt64 r = 0; r < rows; r++)
-      for (PetscInt b = 0; b < bs; b++) out[r * bs + b] = (double)v[stride * (r0 + r) + offset + b];
+      for (PetscInt b = 0; b < bs; b++) out[r * bs + b] = (double)DatasetValue(ds, v, r0 + r, b);
   };
   if (eos) {
     const PetscReal *rho = (const PetscReal *)data;
 #pragma omp parallel for schedule(static)
-    for (PetscInt64 r = 0; r < rows; r++) out[r] = PhysicsPressure(eos, rho[stride * (r0 + r) + offset]);
+    for (PetscInt64 r = 0; r < rows; r++) out[r] = PhysicsPressure(eos, DatasetValue(ds, rho, r0 + r, 0));
   } else if (H5Tequal(mtype, H5T_NATIVE_DOUBLE) > 0) pack((const double *)data);
   else if (H5Tequal(mtype, H5T_NATIVE_INT) > 0) pack((const int *)data);
   else pack((const long long *)data);
 }
 
-// Writes the n local records (bs of the stride values from offset on, of memory type mtype at
-// data; with eos, the pressure of the density there) as this rank's rows, in rank order, of the
-// new dataset /name of the viewer's file: doubles (integers exact below 2^53), stored contiguous.
+// Writes the n local records of dataset ds (of memory type mtype at data; with eos, the pressure
+// of the density there) as this rank's rows, in rank order, of the new dataset /name of the
+// viewer's file: doubles (integers exact below 2^53), stored contiguous.
 // Written in blocks of WRITE_BLOCK rows packed by PackRows, so that the buffers stay that small.
 // Not VecView: it makes each dataset a single chunk of the whole array, which HDF5 copies into a
 // buffer of its own while it writes (at 1e6 particles 52 bytes per particle at the memory's peak).
-static PetscErrorCode WriteDataset(MPI_Comm comm, PetscViewer viewer, const char *name, PetscInt bs, PetscInt offset, PetscInt stride, PetscInt n, hid_t mtype, const void *data, const Physics *eos)
+static PetscErrorCode WriteDataset(MPI_Comm comm, PetscViewer viewer, const Dataset &ds, PetscInt n, hid_t mtype, const void *data, const Physics *eos)
 {
+  const char    *name = ds.name;
+  const PetscInt bs   = ds.bs;
   enum { WRITE_BLOCK = 1 << 16 };
   hid_t      file;
   PetscInt64 nl = n, off = 0, N = 0, nmax = 0;
@@ -94,7 +108,7 @@ static PetscErrorCode WriteDataset(MPI_Comm comm, PetscViewer viewer, const char
   for (PetscInt64 r0 = 0; !err && N > 0 && r0 < nmax; r0 += WRITE_BLOCK) { // an empty dataset has no storage to write to
     const PetscInt64 rows     = PetscMax(PetscMin((PetscInt64)n - r0, (PetscInt64)WRITE_BLOCK), 0);
     const hsize_t    start[2] = {(hsize_t)(off + r0), 0}, zero[2] = {0, 0}, count[2] = {(hsize_t)rows, (hsize_t)bs};
-    PackRows(data, mtype, stride, offset, bs, r0, rows, eos, buf.data());
+    PackRows(data, mtype, ds, r0, rows, eos, buf.data());
     err = rows > 0 ? H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL) : H5Sselect_none(fspace);
     if (!err) err = rows > 0 ? H5Sselect_hyperslab(mspace, H5S_SELECT_SET, zero, NULL, count, NULL) : H5Sselect_none(mspace);
     if (!err) err = H5Dwrite(dset, H5T_NATIVE_DOUBLE, mspace, fspace, xfer, buf.data());
@@ -146,13 +160,15 @@ PetscErrorCode OutputSetFromOptions(MPI_Comm comm, Output *out)
 // local particles into the open file, the pressure by ph's EOS.
 static PetscErrorCode OutputWriteFields(DM sw, const Physics *ph, PetscViewer viewer, int where)
 {
-  MPI_Comm comm;
-  PetscInt n;
+  MPI_Comm    comm;
+  PetscInt    n;
+  StateLayout lay;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCall(DMSwarmGetLocalSize(sw, &n));
-  PetscCall(ForEachDataset(where, [&](const Dataset &ds, PetscInt k) -> PetscErrorCode {
+  PetscCall(ParticlesLayout(sw, &lay));
+  PetscCall(ForEachDataset(where, lay, [&](const Dataset &ds, PetscInt k) -> PetscErrorCode {
     PetscInt      bs;
     PetscDataType type;
     void         *data;
@@ -166,7 +182,7 @@ static PetscErrorCode OutputWriteFields(DM sw, const Physics *ph, PetscViewer vi
     static_assert(sizeof(PetscInt) == sizeof(int) && sizeof(PetscInt64) == sizeof(long long), "the HDF5 memory types below");
     PetscCheck(type == PETSC_REAL || type == PETSC_INT || type == PETSC_INT64, PETSC_COMM_SELF, PETSC_ERR_SUP, "field %s has a type output cannot write", ds.field);
     const hid_t mtype = type == PETSC_REAL ? H5T_NATIVE_DOUBLE : (type == PETSC_INT ? H5T_NATIVE_INT : H5T_NATIVE_LLONG);
-    PetscCall(WriteDataset(comm, viewer, ds.name, ds.bs, ds.offset, ds.stride, n, mtype, data, ds.flags & FIELD_EOS ? ph : NULL));
+    PetscCall(WriteDataset(comm, viewer, ds, n, mtype, data, ds.flags & FIELD_EOS ? ph : NULL));
     PetscCall(DMSwarmRestoreField(sw, ds.field, &bs, &type, &data));
     PetscFunctionReturn(PETSC_SUCCESS);
   }));
@@ -177,7 +193,7 @@ static PetscErrorCode OutputWriteFields(DM sw, const Physics *ph, PetscViewer vi
 // renames it over the old one, so a crash never leaves a half-written index. Returns 0 or an
 // errno value. The Polyvertex topology has no connectivity array: XDMF 2 readers number the
 // vertices themselves, so the files need not store one.
-static int WriteXdmf(const Output *out, PetscInt nsnap)
+static int WriteXdmf(const Output *out, const StateLayout &lay, PetscInt nsnap)
 {
   const std::string path = std::string(out->dir) + "/particles.xdmf";
   const std::string tmp  = path + ".tmp";
@@ -206,7 +222,7 @@ static int WriteXdmf(const Output *out, PetscInt nsnap)
       std::fprintf(fp, "          <DataItem Dimensions=\"%s\" NumberType=\"Float\" Precision=\"%d\" Format=\"HDF\">%s:/%s</DataItem>\n", dims, (int)sizeof(PetscScalar), file, name);
       std::fprintf(fp, "        </Attribute>\n");
     };
-    (void)ForEachDataset(FIELD_SNAPSHOT, [&](const Dataset &ds, PetscInt) { // cannot fail
+    (void)ForEachDataset(FIELD_SNAPSHOT, lay, [&](const Dataset &ds, PetscInt) { // cannot fail
       attribute(ds.name, ds.bs);
       return PETSC_SUCCESS;
     });
@@ -249,7 +265,9 @@ PetscErrorCode OutputWrite(Output *out, DM sw, const Physics *ph, PetscReal t, P
   }
   out->times[out->count]   = t;
   out->npoints[out->count] = N;
-  if (rank == 0) err = WriteXdmf(out, out->count + 1);
+  StateLayout lay;
+  PetscCall(ParticlesLayout(sw, &lay));
+  if (rank == 0) err = WriteXdmf(out, lay, out->count + 1);
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
   PetscCheck(!err, comm, SPH_ERR_RUN, "cannot write %s/particles.xdmf: %s", out->dir, std::strerror(err));
   PetscCall(PetscPrintf(comm, "output %" PetscInt_FMT ": t = %f s, step %" PetscInt_FMT ", %" PetscInt_FMT " particles -> %s\n", out->count, (double)t, step, N, name));
@@ -332,9 +350,12 @@ static PetscErrorCode ReadFields(DM sw, PetscViewer viewer)
   MPI_Comm comm;
   PetscInt n = -1;
 
+  StateLayout lay;
+
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
-  PetscCall(ForEachDataset(FIELD_CHECKPOINT, [&](const Dataset &ds, PetscInt k) -> PetscErrorCode {
+  PetscCall(ParticlesLayout(sw, &lay));
+  PetscCall(ForEachDataset(FIELD_CHECKPOINT, lay, [&](const Dataset &ds, PetscInt k) -> PetscErrorCode {
     Vec                v;
     const PetscScalar *a;
     PetscInt           bs, nv;
@@ -366,9 +387,11 @@ static PetscErrorCode ReadFields(DM sw, PetscViewer viewer)
     PetscCall(VecGetArrayRead(v, &a));
     PetscCall(DMSwarmGetField(sw, ds.field, &bs, &type, &data));
     for (PetscInt i = 0; i < n; i++)
-      for (PetscInt c = 0; c < ds.bs; c++) {
+      for (PetscInt b = 0; b < ds.bs; b++) {
+        const PetscInt c = ds.vdim ? StateAxis(ds.vdim, b) : b;
+        if (c < 0) continue; // y of a 2D vector
         const PetscInt  to = ds.stride * i + ds.offset + c;
-        const PetscReal x  = PetscRealPart(a[ds.bs * i + c]);
+        const PetscReal x  = PetscRealPart(a[ds.bs * i + b]);
         if (type == PETSC_REAL) ((PetscReal *)data)[to] = x;
         else if (type == PETSC_INT) ((PetscInt *)data)[to] = (PetscInt)x;
         else ((PetscInt64 *)data)[to] = (PetscInt64)x;

@@ -107,19 +107,19 @@ PetscErrorCode ProbesOpen(Probes *pr, MPI_Comm comm, PetscInt restart_step)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode SampleFront(Probes *pr, MPI_Comm comm, PetscInt n, const PetscReal u[], const PetscInt kind[])
+static PetscErrorCode SampleFront(Probes *pr, MPI_Comm comm, const StateLayout &lay, PetscInt n, const PetscReal u[], const PetscInt kind[])
 {
   PetscReal xmax = PETSC_MIN_REAL, gmax;
 
   PetscFunctionBeginUser;
   for (PetscInt i = 0; i < n; i++)
-    if (KindIsFluid(kind[i]) && u[STATE_DOF * i + STATE_X + 2] < pr->floor_z + pr->band) xmax = PetscMax(xmax, u[STATE_DOF * i + STATE_X]);
+    if (KindIsFluid(kind[i]) && u[lay.dof * i + lay.dim - 1] < pr->floor_z + pr->band) xmax = PetscMax(xmax, u[lay.dof * i]); // z, x
   PetscCall(MPIU_Allreduce(&xmax, &gmax, 1, MPIU_REAL, MPI_MAX, comm));
   pr->last_front = gmax + pr->half_dp - pr->wall_x;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph, const StateLayout &lay, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
 {
   const Kernel   *k  = &ph->kernel;
   const PetscInt  ng = pr->nheight;
@@ -131,7 +131,8 @@ static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph,
     for (PetscInt g = 0; g < ng; g++) loc[g] = PETSC_MIN_REAL;
     for (PetscInt i = 0; i < n; i++) {
       if (!KindIsFluid(kind[i])) continue;
-      const PetscReal *x = &u[STATE_DOF * i + STATE_X];
+      PetscReal x[3];
+      StateVecGet(lay.dim, &u[lay.dof * i], x);
       for (PetscInt g = 0; g < ng; g++) {
         const PetscReal ex = x[0] - pr->height_xy[2 * g], ey = x[1] - pr->height_xy[2 * g + 1];
         if (ex * ex + ey * ey < r2) loc[g] = PetscMax(loc[g], x[2]);
@@ -148,8 +149,9 @@ static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph,
   const PetscInt nz = pr->nz;
   PetscCall(PetscArrayzero(pr->column, 2 * ng * nz));
   for (PetscInt i = 0; i < n; i++) {
-    const PetscReal *x = &u[STATE_DOF * i + STATE_X];
-    const PetscReal  V = m[i] / u[STATE_DOF * i + STATE_RHO];
+    PetscReal x[3];
+    StateVecGet(lay.dim, &u[lay.dof * i], x);
+    const PetscReal V = m[i] / u[lay.dof * i + lay.rho];
     for (PetscInt g = 0; g < ng; g++) {
       const PetscReal ex = x[0] - pr->height_xy[2 * g], ey = x[1] - pr->height_xy[2 * g + 1], e2 = ex * ex + ey * ey;
       if (e2 >= k->support2) continue;
@@ -186,7 +188,7 @@ static PetscErrorCode SampleHeight(Probes *pr, MPI_Comm comm, const Physics *ph,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode SamplePressure(Probes *pr, MPI_Comm comm, const Physics *ph, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+static PetscErrorCode SamplePressure(Probes *pr, MPI_Comm comm, const Physics *ph, const StateLayout &lay, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
 {
   const Kernel  *k  = &ph->kernel;
   const PetscInt ng = pr->npressure;
@@ -196,7 +198,8 @@ static PetscErrorCode SamplePressure(Probes *pr, MPI_Comm comm, const Physics *p
   for (PetscInt i = 0; i < n; i++) {
     const bool fluid = KindIsFluid(kind[i]);
     if (!fluid && !KindIsWall(kind[i])) continue;
-    const PetscReal *x = &u[STATE_DOF * i + STATE_X];
+    PetscReal x[3];
+    StateVecGet(lay.dim, &u[lay.dof * i], x);
     PetscBool        have_p = PETSC_FALSE;
     PetscReal        p = 0, V = 0;
     for (PetscInt g = 0; g < ng; g++) {
@@ -204,8 +207,8 @@ static PetscErrorCode SamplePressure(Probes *pr, MPI_Comm comm, const Physics *p
       const PetscReal  e2 = (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
       if (e2 >= k->support2) continue;
       if (!have_p) {
-        p      = fluid ? PhysicsPressure(ph, u[STATE_DOF * i + STATE_RHO]) : 0; // a wall's counts for room only
-        V      = m[i] / u[STATE_DOF * i + STATE_RHO];
+        p      = fluid ? PhysicsPressure(ph, u[lay.dof * i + lay.rho]) : 0; // a wall's counts for room only
+        V      = m[i] / u[lay.dof * i + lay.rho];
         have_p = PETSC_TRUE;
       }
       const PetscReal w = V * KernelW(k, std::sqrt(e2));
@@ -230,15 +233,17 @@ static inline PetscReal InternalEnergy(const Physics *ph, PetscReal rho)
   return ph->B / ph->rho0 * ((rg / r - 1.0) / (ph->gamma - 1.0) + 1.0 / r - 1.0);
 }
 
-static PetscErrorCode SampleEnergy(Probes *pr, MPI_Comm comm, const Physics *ph, const BodyForceParams *bf, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
+static PetscErrorCode SampleEnergy(Probes *pr, MPI_Comm comm, const Physics *ph, const BodyForceParams *bf, const StateLayout &lay, PetscInt n, const PetscReal u[], const PetscReal m[], const PetscInt kind[])
 {
   // Sums: fluid count, mass, kinetic, potential, internal, m x, m y, m z, Lz; and the max speed.
   PetscReal loc[9] = {0}, glob[9], vmax = 0, gvmax;
 
   PetscFunctionBeginUser;
   for (PetscInt i = 0; i < n; i++) {
-    const PetscReal *x = &u[STATE_DOF * i + STATE_X], *v = &u[STATE_DOF * i + STATE_V];
-    loc[4] += m[i] * InternalEnergy(ph, u[STATE_DOF * i + STATE_RHO]);
+    PetscReal x[3], v[3];
+    StateVecGet(lay.dim, &u[lay.dof * i], x);
+    StateVecGet(lay.dim, &u[lay.dof * i + lay.v], v);
+    loc[4] += m[i] * InternalEnergy(ph, u[lay.dof * i + lay.rho]);
     if (!KindIsFluid(kind[i])) continue;
     const PetscReal v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     loc[0] += 1;
@@ -275,19 +280,19 @@ PetscErrorCode ProbesSample(Probes *pr, const Physics *ph, const BodyForceParams
   PetscCall(PetscLogEventBegin(SPH_Probes, 0, 0, 0, 0));
   PetscCall(VecGetArrayRead(st->U, &u));
   if (pr->front) {
-    PetscCall(SampleFront(pr, comm, n, u, kind));
+    PetscCall(SampleFront(pr, comm, st->lay, n, u, kind));
     PetscCall(CsvRow(&pr->f_front, step, t, 1, &pr->last_front));
   }
   if (pr->nheight) {
-    PetscCall(SampleHeight(pr, comm, ph, n, u, m, kind));
+    PetscCall(SampleHeight(pr, comm, ph, st->lay, n, u, m, kind));
     PetscCall(CsvRow(&pr->f_height, step, t, pr->nheight, pr->last_height));
   }
   if (pr->npressure && pr->pressure_method == PRESSURE_SHEPARD) { // the wall method's: LoadsSample
-    PetscCall(SamplePressure(pr, comm, ph, n, u, m, kind));
+    PetscCall(SamplePressure(pr, comm, ph, st->lay, n, u, m, kind));
     PetscCall(CsvRow(&pr->f_pressure, step, t, pr->npressure, pr->last_pressure));
   }
   if (pr->energy) {
-    PetscCall(SampleEnergy(pr, comm, ph, bf, n, u, m, kind));
+    PetscCall(SampleEnergy(pr, comm, ph, bf, st->lay, n, u, m, kind));
     PetscCall(CsvRow(&pr->f_energy, step, t, 11, pr->last_energy));
   }
   PetscCall(VecRestoreArrayRead(st->U, &u));

@@ -70,8 +70,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell, boo
 // positions are wrapped only at rebuilds.
 static inline void FollowLaw(const Rhs *rhs, const State *st, PetscInt i, PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3])
 {
+  float xref[3];
   MotionEvaluate(rhs->laws->law[st->group[i]], &st->x0[3 * i], t, x, v, a);
-  DomainNearestImage(rhs->dom, &st->xref[3 * i], x);
+  StateVecGet(st->lay.dim, &st->xref[st->lay.dim * i], xref);
+  DomainNearestImage(rhs->dom, xref, x);
 }
 
 PetscErrorCode RhsApplyMotion(const Rhs *rhs, State *st, PetscReal t)
@@ -83,8 +85,10 @@ PetscErrorCode RhsApplyMotion(const Rhs *rhs, State *st, PetscReal t)
   PetscCall(VecGetArray(st->U, &u));
   for (PetscInt i = 0; i < st->n; i++)
     if (KindFollowsLaw(st->kind[i])) {
-      PetscReal a[3];
-      FollowLaw(rhs, st, i, t, &u[STATE_DOF * i + STATE_X], &u[STATE_DOF * i + STATE_V], a);
+      PetscReal x[3], v[3], a[3];
+      FollowLaw(rhs, st, i, t, x, v, a);
+      StateVecSet(st->lay.dim, &u[st->lay.dof * i], x);
+      StateVecSet(st->lay.dim, &u[st->lay.dof * i + st->lay.v], v);
     }
   PetscCall(VecRestoreArray(st->U, &u));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -189,10 +193,11 @@ static void Gather(Rhs *rhs, const State *st, const Halo *halo, const CellList *
 #pragma omp parallel for schedule(static)
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt   i  = cl->order[s];
-    const PetscReal *ui = i < nown ? &u[STATE_DOF * i] : &halo->state[STATE_DOF * (i - nown)];
-    for (PetscInt d = 0; d < 3; d++) w->v[3 * s + d] = ui[STATE_V + d];
+    const StateLayout lay = st->lay;
+    const PetscReal  *ui  = i < nown ? &u[lay.dof * i] : &halo->state[lay.dof * (i - nown)];
+    StateVecGet(lay.dim, &ui[lay.v], &w->v[3 * s]);
     w->kind[s]  = (KindCode)(i < nown ? st->kind[i] : halo->kind[i - nown]);
-    PairParticleSetEOS(rhs->ph, s, ui[STATE_RHO], i < nown ? st->m[i] : halo->m[i - nown], KindFlows(w->kind[s]), w->rho, w->c, w->P, w->V);
+    PairParticleSetEOS(rhs->ph, s, ui[lay.rho], i < nown ? st->m[i] : halo->m[i - nown], KindFlows(w->kind[s]), w->rho, w->c, w->P, w->V);
   }
 }
 
@@ -204,27 +209,32 @@ static inline PetscReal FinishParticle(const Rhs *rhs, const State *st, const Ce
   const Physics  *ph    = rhs->ph;
   const PetscInt  kindi = w->kind[s];
   const bool      fluid = RhsFlows(w, s);
+  const StateLayout lay = st->lay;
   PetscReal       xs[3];
   CellListPosition(cl, s, xs);
   // Inlet buffer particles keep their densities, and so do walls near the buffers (inout.h)
   // and walls whose density mdbc sets (boundary.h).
-  fi[STATE_RHO] = kindi == KIND_INLET || (!fluid && (BoundaryFitted(rhs->bnd, i) || InOutZone(rhs->io, xs))) ? 0 : sum.drho;
+  fi[lay.rho] = kindi == KIND_INLET || (!fluid && (BoundaryFitted(rhs->bnd, i) || InOutZone(rhs->io, xs))) ? 0 : sum.drho;
   if (fluid) {
     const PetscReal damp = BodyForceDamping(rhs->bf, xs);
     PetscReal       du[3] = {0, 0, 0};
     if (ph->shift_coef > 0) PhysicsShiftingVelocity(ph, rhs->u_ref, sum, du);
+    PetscReal dx[3], a[3];
     for (PetscInt d = 0; d < 3; d++) {
-      fi[STATE_X + d] = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d] + du[d];
-      fi[STATE_V + d] = sum.acc[d] + BodyForceComponent(ph, rhs->bf, xs, d) - damp * w->v[3 * s + d];
+      dx[d] = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d] + du[d];
+      a[d]  = sum.acc[d] + BodyForceComponent(ph, rhs->bf, xs, d) - damp * w->v[3 * s + d];
     }
-    const PetscReal *a = &fi[STATE_V];
+    StateVecSet(lay.dim, fi, dx);
+    StateVecSet(lay.dim, &fi[lay.v], a);
     return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
   }
   if (KindFollowsLaw(kindi)) { // between steps the stages follow the law's rates
-    PetscReal x[3];
-    FollowLaw(rhs, st, i, t, x, &fi[STATE_X], &fi[STATE_V]);
+    PetscReal x[3], v[3], a[3];
+    FollowLaw(rhs, st, i, t, x, v, a);
+    StateVecSet(lay.dim, fi, v);
+    StateVecSet(lay.dim, &fi[lay.v], a);
   } else
-    for (PetscInt d = 0; d < 3; d++) fi[STATE_X + d] = fi[STATE_V + d] = 0; // fixed walls keep position and velocity
+    for (PetscInt c = 0; c < lay.rho; c++) fi[c] = 0; // fixed walls keep position and velocity
   return 0;
 }
 
@@ -258,7 +268,7 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
         if (fluid && w->normal && near_wall < 0) near_wall = CellListAnyNear(cl, w->wall_cell, c);
         NeighbourSumOf(ph, w, s, fluid, fluid && w->normal && near_wall > 0, n, nb, bx, by, bz, br2, &sum);
       }
-      amax  = PetscMax(amax, FinishParticle(rhs, st, cl, i, s, t, sum, &f[STATE_DOF * i]));
+      amax  = PetscMax(amax, FinishParticle(rhs, st, cl, i, s, t, sum, &f[st->lay.dof * i]));
       cmax  = PetscMax(cmax, std::fabs(w->c[s]));
       mumax = PetscMax(mumax, sum.mu_max);
       if (RhsFlows(w, s)) vmax = PetscMax(vmax, w->v[3 * s] * w->v[3 * s] + w->v[3 * s + 1] * w->v[3 * s + 1] + w->v[3 * s + 2] * w->v[3 * s + 2]);
@@ -286,7 +296,7 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   PetscCall(VecGetArrayWrite(F, &f));
   PetscCall(HaloUpdateBegin(halo, u));
   PetscCall(HaloUpdateEnd(halo, u));
-  PetscCall(CellListBuild(cl, rhs->dom, st->n, u, st->gid, halo->n, halo->state, halo->gid, STATE_DOF));
+  PetscCall(CellListBuild(cl, rhs->dom, st->lay.dim, st->lay.dof, st->n, u, st->gid, halo->n, halo->state, halo->gid));
   PetscCall(RhsWorkReserve(w, cl->np, cl->ncell, rhs->bnd->normals));
   Gather(rhs, st, halo, cl, u);
   // A fixed wall particle with no moving particle in reach has nothing to compute; a fluid

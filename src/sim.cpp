@@ -242,7 +242,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   int uses;
   PetscCall(SimSetUpTS(sim));
   PetscCall(SimFieldUses(sim, &uses));
-  PetscCall(StateCreate(comm, uses, &sim->st));
+  PetscCall(StateCreate(comm, sim->geo.dim, uses, &sim->st));
   if (sim->restarted) PetscCall(SimReadCheckpoint(sim));
   else {
     PetscCall(GeometryCreateParticles(&sim->geo, &sim->ph, &sim->dom, sim->st.sw));
@@ -250,7 +250,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   }
   PetscCall(BodiesSetUp(comm, &sim->geo, &sim->ph, &sim->bf, &sim->dom, sim->st.sw, sim->restarted, &sim->bodies));
   PetscCall(BoundaryCheck(comm, &sim->bnd, sim->st.sw, &sim->dom, sim->ph.kernel.support, sim->skin));
-  PetscCall(HaloCreate(&sim->halo, BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin), sim->ph.kernel.support + sim->skin));
+  PetscCall(HaloCreate(&sim->halo, sim->st.lay, BoundaryHaloWidth(&sim->bnd, sim->ph.kernel.support, sim->skin), sim->ph.kernel.support + sim->skin));
   // Layers of cells around the rank's own: the halo, plus the drift of owned particles.
   const PetscReal cmin = PetscMin(sim->dom.cell[0], PetscMin(sim->dom.cell[1], sim->dom.cell[2]));
   sim->cl_layers       = (PetscInt)std::ceil((sim->halo.width + 0.5 * sim->skin) / cmin) + 1;
@@ -301,7 +301,7 @@ static PetscErrorCode SimBalance(Sim *sim, PetscBool first, PetscBool *rebalance
   PetscCall(ParticlesGetFields(sim->st.sw, &f));
   if (!first) PetscCall(DomainImbalance(&sim->dom, f.n, f.kind, &imb));
   const PetscBool rebalance = (PetscBool)(sim->dom.balance > 0 && (first ? size > 1 : imb > sim->dom.balance));
-  if (rebalance) PetscCall(DomainBalance(&sim->dom, f.n, f.u + STATE_X, STATE_DOF, f.kind));
+  if (rebalance) PetscCall(DomainBalance(&sim->dom, f.n, f.u, f.lay, f.kind));
   PetscCall(ParticlesRestoreFields(sim->st.sw, &f));
   *rebalanced = rebalance;
   if (!rebalance) PetscFunctionReturn(PETSC_SUCCESS);
@@ -324,7 +324,11 @@ static PetscErrorCode SimSortByCell(Sim *sim)
   PetscCall(ParticlesGetFields(sim->st.sw, &f));
   PetscCall(CellListReserve(&sim->cl, f.n));
   CellListScratch(&sim->cl, &keys, &perm);
-  for (PetscInt i = 0; i < f.n; i++) keys[i] = DomainCellKey(&sim->dom, &f.u[STATE_DOF * i + STATE_X]);
+  for (PetscInt i = 0; i < f.n; i++) {
+    PetscReal x[3];
+    StateVecGet(f.lay.dim, &f.u[f.lay.dof * i], x);
+    keys[i] = DomainCellKey(&sim->dom, x);
+  }
   PetscCall(ParticlesRestoreFields(sim->st.sw, &f));
   PetscCall(StateSort(&sim->st, keys, perm));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -6,7 +6,7 @@
 #define SPH_FIELD_INFO(member, name, bs, ctype, ptype, flags) {name, SPH_FIELD_SWARM_NAME(name, flags), bs, ptype, flags},
 const ParticleFieldInfo ParticleFieldList[SPH_FIELD_COUNT] = {SPH_PARTICLE_FIELDS(SPH_FIELD_INFO)};
 #undef SPH_FIELD_INFO
-const StatePart StateParts[STATE_PARTS] = {{FIELD_NAME_x, STATE_X, 3, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"velocity", STATE_V, 3, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"density", STATE_RHO, 1, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"pressure", STATE_RHO, 1, FIELD_SNAPSHOT | FIELD_EOS}};
+const StatePart StateParts[STATE_PARTS] = {{FIELD_NAME_x, STATE_PART_X, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"velocity", STATE_PART_V, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"density", STATE_PART_RHO, FIELD_SNAPSHOT | FIELD_CHECKPOINT}, {"pressure", STATE_PART_RHO, FIELD_SNAPSHOT | FIELD_EOS}};
 
 // The sort permutes the fields one component at a time through its keys, which are no longer
 // needed then: every component must fit in a key.
@@ -15,6 +15,7 @@ SPH_PARTICLE_FIELDS(SPH_FIELD_FITS)
 #undef SPH_FIELD_FITS
 
 static const char USES_KEY[] = "sph_field_uses";
+enum { USES_DIM2 = 1 << 16 }; // with the uses in the swarm's container: the 2D layout
 
 static bool FieldUsed(PetscInt k, int uses)
 {
@@ -22,11 +23,13 @@ static bool FieldUsed(PetscInt k, int uses)
   return !need || (need & uses);
 }
 
-PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw)
+PetscErrorCode ParticlesCreate(MPI_Comm comm, PetscInt dim, int uses, DM *sw)
 {
-  PetscContainer c;
+  PetscContainer    c;
+  const StateLayout lay = StateLayoutOf(dim);
 
   PetscFunctionBeginUser;
+  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_ARG_OUTOFRANGE, "ParticlesCreate: dimension %" PetscInt_FMT " is not 2 or 3", dim);
   PetscCall(DMCreate(comm, sw));
   PetscCall(DMSetType(*sw, DMSWARM));
   PetscCall(PetscObjectSetName((PetscObject)*sw, "particles"));
@@ -35,7 +38,7 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw)
   PetscCall(DMSwarmSetType(*sw, DMSWARM_BASIC));
   PetscCall(DMSwarmInitializeFieldRegister(*sw));
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++)
-    if (FieldUsed(k, uses) && !(ParticleFieldList[k].flags & FIELD_SWARM_PID)) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, ParticleFieldList[k].bs, ParticleFieldList[k].type));
+    if (FieldUsed(k, uses) && !(ParticleFieldList[k].flags & FIELD_SWARM_PID)) PetscCall(DMSwarmRegisterPetscDatatypeField(*sw, ParticleFieldList[k].name, FieldBs(ParticleFieldList[k].bs, lay), ParticleFieldList[k].type));
   PetscCall(DMSwarmFinalizeFieldRegister(*sw));
   PetscCall(DMSwarmSetLocalSizes(*sw, 0, 1024));
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) { // the swarm's own field must be what the list says
@@ -50,13 +53,13 @@ PetscErrorCode ParticlesCreate(MPI_Comm comm, int uses, DM *sw)
   }
   // The swarm remembers which fields it has: the mask itself is the container's pointer.
   PetscCall(PetscContainerCreate(comm, &c));
-  PetscCall(PetscContainerSetPointer(c, (void *)(intptr_t)uses));
+  PetscCall(PetscContainerSetPointer(c, (void *)(intptr_t)(uses | (dim == 2 ? USES_DIM2 : 0))));
   PetscCall(PetscObjectCompose((PetscObject)*sw, USES_KEY, (PetscObject)c));
   PetscCall(PetscContainerDestroy(&c));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode ParticlesUses(DM sw, int *uses)
+static PetscErrorCode ParticlesUses(DM sw, int *uses, StateLayout *lay = NULL)
 {
   PetscContainer c;
   void          *p;
@@ -65,7 +68,8 @@ static PetscErrorCode ParticlesUses(DM sw, int *uses)
   PetscCall(PetscObjectQuery((PetscObject)sw, USES_KEY, (PetscObject *)&c));
   PetscCheck(c, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "the swarm was not made by ParticlesCreate");
   PetscCall(PetscContainerGetPointer(c, &p));
-  *uses = (int)(intptr_t)p;
+  *uses = (int)(intptr_t)p & ~USES_DIM2;
+  if (lay) *lay = StateLayoutOf((int)(intptr_t)p & USES_DIM2 ? 2 : 3);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -86,12 +90,21 @@ enum {
 #undef SPH_FIELD_INDEX
 };
 
+PetscErrorCode ParticlesLayout(DM sw, StateLayout *lay)
+{
+  int uses;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesUses(sw, &uses, lay));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode ParticlesGetFields(DM sw, ParticleFields *f)
 {
   int uses = 0;
 
   PetscFunctionBeginUser;
-  PetscCall(ParticlesUses(sw, &uses));
+  PetscCall(ParticlesUses(sw, &uses, &f->lay));
   PetscCall(DMSwarmGetLocalSize(sw, &f->n));
 #define SPH_FIELD_GET(member, name, bs, ctype, ptype, flags) \
   f->member = NULL; \
@@ -117,18 +130,19 @@ void ParticlesZero(ParticleFields *f, PetscInt i)
 {
 #define SPH_FIELD_ZERO(member, name, bs, ctype, ptype, flags) \
   if (f->member) \
-    for (PetscInt c = 0; c < bs; c++) f->member[bs * i + c] = 0;
+    for (PetscInt c = 0, b = FieldBs(bs, f->lay); c < b; c++) f->member[b * i + c] = 0;
   SPH_PARTICLE_FIELDS(SPH_FIELD_ZERO)
 #undef SPH_FIELD_ZERO
   f->rank[i] = 0;
 }
 
-PetscErrorCode StateCreate(MPI_Comm comm, int uses, State *st)
+PetscErrorCode StateCreate(MPI_Comm comm, PetscInt dim, int uses, State *st)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(st, sizeof(*st)));
   st->comm = comm;
-  PetscCall(ParticlesCreate(comm, uses, &st->sw));
+  st->lay  = StateLayoutOf(dim);
+  PetscCall(ParticlesCreate(comm, dim, uses, &st->sw));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -157,7 +171,7 @@ PetscErrorCode StateReserve(State *st)
   if (!StateGrow(n, &st->cap)) PetscFunctionReturn(PETSC_SUCCESS);
   const PetscInt cap = st->cap;
   PetscCall(StateFree(st));
-  PetscCall(PetscMalloc1(3 * cap, &st->xref));
+  PetscCall(PetscMalloc1(st->lay.dim * cap, &st->xref));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -183,7 +197,7 @@ PetscErrorCode StateSort(State *st, PetscInt64 keys[], PetscInt perm[])
   const PetscInt64 *gid = f.gid;
   std::sort(perm, perm + f.n, [&](PetscInt a, PetscInt b) { return keys[a] != keys[b] ? keys[a] < keys[b] : gid[a] < gid[b]; });
 #define SPH_FIELD_PERMUTE(member, name, bs, ctype, ptype, flags) \
-  if (f.member) PermuteArray(f.member, f.n, bs, perm, keys);
+  if (f.member) PermuteArray(f.member, f.n, FieldBs(bs, f.lay), perm, keys);
   SPH_PARTICLE_FIELDS(SPH_FIELD_PERMUTE)
 #undef SPH_FIELD_PERMUTE
   PermuteArray(f.rank, f.n, 1, perm, keys); // the keys are spent from here on
@@ -201,13 +215,13 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
   PetscCall(DMSwarmGetLocalSize(st->sw, &n));
   PetscCheck(n <= st->cap, PETSC_COMM_SELF, PETSC_ERR_PLIB, "StateFromSwarm: %" PetscInt_FMT " particles, room for %" PetscInt_FMT " (StateReserve first)", n, st->cap);
   if (st->U) PetscCall(VecGetLocalSize(st->U, &nold));
-  same = (PetscBool)(nold == STATE_DOF * n);
+  same = (PetscBool)(nold == st->lay.dof * n);
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &same, 1, MPIU_BOOL, MPI_LAND, st->comm));
   PetscCall(ParticlesGetFields(st->sw, &f));
   // U is the swarm's state field: placed anew on it, since a migration may have moved it.
   if (!same) {
     PetscCall(VecDestroy(&st->U));
-    PetscCall(VecCreateMPIWithArray(st->comm, 1, STATE_DOF * n, PETSC_DETERMINE, f.u, &st->U));
+    PetscCall(VecCreateMPIWithArray(st->comm, st->lay.dof, st->lay.dof * n, PETSC_DETERMINE, f.u, &st->U));
     PetscCall(PetscObjectSetName((PetscObject)st->U, "state"));
     st->placed = PETSC_FALSE;
   } else {
@@ -216,7 +230,7 @@ PetscErrorCode StateFromSwarm(State *st, PetscBool *resized)
     st->placed = PETSC_TRUE;
   }
   for (PetscInt i = 0; i < n; i++)
-    for (PetscInt d = 0; d < 3; d++) st->xref[3 * i + d] = (float)f.u[STATE_DOF * i + STATE_X + d];
+    for (PetscInt d = 0; d < st->lay.dim; d++) st->xref[st->lay.dim * i + d] = (float)f.u[st->lay.dof * i + d];
   st->gid   = f.gid;
   st->kind  = f.kind;
   st->group = f.group;

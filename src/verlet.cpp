@@ -3,24 +3,36 @@
 #include "sph/verlet.h"
 #include <petscviewerhdf5.h>
 
-enum { VERLET_HISTORY = STATE_DOF - STATE_V }; // v and rho: what the history keeps of a particle's state
-
-// The history vector for the solution's particles, without an array of its own: the caller
-// places the swarm's field on it (VerletHistoryFromSwarm).
-static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
+// The layout of the solution's blocks, from its block size (StateFromSwarm).
+static PetscErrorCode SolutionLayout(Vec U, StateLayout *lay)
 {
-  PetscInt n;
+  PetscInt bs;
 
   PetscFunctionBeginUser;
+  PetscCall(VecGetBlockSize(U, &bs));
+  PetscCheck(bs == StateLayoutOf(2).dof || bs == StateLayoutOf(3).dof, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the solution's block size %" PetscInt_FMT " is not a particle's state (x, v, rho)", bs);
+  *lay = StateLayoutOf((bs - 1) / 2);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// The history vector (v and rho, the history's block of the layout's dim + 1) for the
+// solution's particles, without an array of its own: the caller places the swarm's field on it
+// (VerletHistoryFromSwarm).
+static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
+{
+  PetscInt    n;
+  StateLayout lay;
+
+  PetscFunctionBeginUser;
+  PetscCall(SolutionLayout(ts->vec_sol, &lay));
   PetscCall(VecGetLocalSize(ts->vec_sol, &n));
-  PetscCheck(n % STATE_DOF == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "sphverlet: the local size %" PetscInt_FMT " is not a multiple of %d (x, v, rho per particle)", n, STATE_DOF);
-  PetscCall(VecCreateMPIWithArray(PetscObjectComm((PetscObject)ts), 1, VERLET_HISTORY * (n / STATE_DOF), PETSC_DETERMINE, NULL, prev));
+  PetscCall(VecCreateMPIWithArray(PetscObjectComm((PetscObject)ts), 1, FieldBs(FIELD_BS_HISTORY, lay) * (n / lay.dof), PETSC_DETERMINE, NULL, prev));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 typedef struct {
   Vec       F;       // the RHS at the current state
-  Vec       prev;    // v and rho of the previous step, VERLET_HISTORY per particle
+  Vec       prev;    // v and rho of the previous step, a history block per particle
   PetscBool valid;   // prev holds the previous step
   PetscReal dt_prev; // the previous step's dt
   PetscInt  nsteps;  // a first-order step every nsteps steps
@@ -33,8 +45,10 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
   const PetscReal *f;
   PetscReal       *u, *p;
   PetscInt         n;
+  StateLayout      lay;
 
   PetscFunctionBeginUser;
+  PetscCall(SolutionLayout(ts->vec_sol, &lay));
   PetscCall(TSPreStage(ts, ts->ptime));
   PetscCall(TSComputeRHSFunction(ts, ts->ptime, ts->vec_sol, vl->F));
   // The first-order step starts the scheme and, repeated, damps the odd-even mode of the
@@ -48,13 +62,13 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
   PetscCall(VecGetArrayRead(vl->F, &f));
   PetscCall(VecGetArray(vl->prev, &p));
 #pragma omp parallel for schedule(static)
-  for (PetscInt i = 0; i < n / STATE_DOF; i++) {
-    const PetscInt b = STATE_DOF * i;
-    for (PetscInt d = 0; d < 3; d++) u[b + STATE_X + d] += dt * (f[b + STATE_X + d] + 0.5 * dt * f[b + STATE_V + d]);
-    for (PetscInt d = 0; d < VERLET_HISTORY; d++) {
-      PetscReal      *h   = &p[VERLET_HISTORY * i + d];
-      const PetscReal now = u[b + STATE_V + d];
-      u[b + STATE_V + d]  = (first ? now : *h) + span * f[b + STATE_V + d];
+  for (PetscInt i = 0; i < n / lay.dof; i++) {
+    const PetscInt b = lay.dof * i, nh = lay.dof - lay.v; // v and rho
+    for (PetscInt d = 0; d < lay.dim; d++) u[b + d] += dt * (f[b + d] + 0.5 * dt * f[b + lay.v + d]);
+    for (PetscInt d = 0; d < nh; d++) {
+      PetscReal      *h   = &p[nh * i + d];
+      const PetscReal now = u[b + lay.v + d];
+      u[b + lay.v + d]    = (first ? now : *h) + span * f[b + lay.v + d];
       *h                  = now;
     }
   }
@@ -233,8 +247,7 @@ PetscErrorCode VerletHistoryStart(const VerletHistory *h, DM sw, PetscInt64 gid0
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; f.prev && i < f.n; i++) // no field: a Verlet checkpoint continued by another scheme
     if (f.gid[i] >= gid0) {
-      for (PetscInt d = 0; d < 3; d++) f.prev[4 * i + d] = f.u[STATE_DOF * i + STATE_V + d];
-      f.prev[4 * i + 3] = f.u[STATE_DOF * i + STATE_RHO];
+      for (PetscInt d = 0, nh = f.lay.dof - f.lay.v; d < nh; d++) f.prev[nh * i + d] = f.u[f.lay.dof * i + f.lay.v + d]; // v and rho
     }
   PetscCall(ParticlesRestoreFields(sw, &f));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -71,7 +71,7 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
   }
   PetscCall(DomainSetFromOptions(comm, dim, &dom));
   PetscCall(DomainCreate(comm, lo, hi, 2.4 * geo->dp, &dom));
-  PetscCall(ParticlesCreate(comm, FIELD_FOR_ALL, &sw));
+  PetscCall(ParticlesCreate(comm, dim, FIELD_FOR_ALL, &sw));
   PetscCall(GeometryCreateParticles(geo, &ph, &dom, sw));
   if (phys) *phys = ph;
 
@@ -80,12 +80,10 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
   std::vector<PetscReal> mine((NDATA + 1) * f.n), every;
   for (PetscInt i = 0; i < f.n; i++) {
     PetscReal *m = &mine[(NDATA + 1) * i];
-    for (PetscInt d = 0; d < 3; d++) {
-      m[d]     = f.u[STATE_DOF * i + STATE_X + d];
-      m[3 + d] = f.u[STATE_DOF * i + STATE_V + d];
-      m[6 + d] = f.x0[3 * i + d];
-    }
-    m[9]  = f.u[STATE_DOF * i + STATE_RHO];
+    StateVecGet(f.lay.dim, &f.u[f.lay.dof * i], m);
+    StateVecGet(f.lay.dim, &f.u[f.lay.dof * i + f.lay.v], m + 3);
+    for (PetscInt d = 0; d < 3; d++) m[6 + d] = f.x0[3 * i + d];
+    m[9]  = f.u[f.lay.dof * i + f.lay.rho];
     m[10] = f.kind[i];
     m[11] = f.group[i];
     m[12] = (PetscReal)f.gid[i]; // exact below 2^53

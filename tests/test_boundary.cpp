@@ -43,7 +43,7 @@ static PetscErrorCode Bin(const Cloud &c, const Domain *dom, CellList *cl, Sorte
 {
   PetscFunctionBeginUser;
   const PetscInt n = (PetscInt)c.m.size();
-  PetscCall(CellListBuild(cl, dom, n, c.x.data(), c.gid.data(), 0, NULL, NULL, 3));
+  PetscCall(CellListBuild(cl, dom, 3, 3, n, c.x.data(), c.gid.data(), 0, NULL, NULL));
   const size_t nc = (size_t)CellListMaxCandidates(cl);
   o.nb.resize(nc);
   o.dx.resize(nc);

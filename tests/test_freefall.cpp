@@ -23,12 +23,14 @@ static PetscErrorCode CentreOfMassZ(Sim *sim, PetscReal *zc, PetscReal *rmax, Pe
   PetscCall(VecGetArrayRead(sim->st.U, &u));
   for (PetscInt i = 0; i < sim->st.n; i++)
     if (sim->st.kind[i] == KIND_FLUID) {
-      loc[0] += sim->st.m[i] * u[STATE_DOF * i + 2];
+      PetscReal x[3];
+      StateVecGet(sim->st.lay.dim, &u[sim->st.lay.dof * i], x);
+      loc[0] += sim->st.m[i] * x[2];
       loc[1] += sim->st.m[i];
       PetscReal d2 = 0;
-      for (PetscInt d = 0; d < 3; d++) d2 += PetscSqr(u[STATE_DOF * i + d] - sim->bf.c[d]);
+      for (PetscInt d = 0; d < 3; d++) d2 += PetscSqr(x[d] - sim->bf.c[d]);
       r2  = PetscMax(r2, d2);
-      sig = PetscMin(sig, BodyForceDamping(&sim->bf, &u[STATE_DOF * i]));
+      sig = PetscMin(sig, BodyForceDamping(&sim->bf, x));
     }
   PetscCall(VecRestoreArrayRead(sim->st.U, &u));
   PetscCall(MPIU_Allreduce(loc, glob, 2, MPIU_REAL, MPI_SUM, sim->comm));

@@ -34,7 +34,8 @@ int main(int argc, char **argv)
   PetscCall(DomainSetFromOptions(PETSC_COMM_WORLD, 3, &dom));
   PetscCall(DomainCreate(PETSC_COMM_WORLD, lo, hi, radius, &dom));
   DM sw;
-  PetscCall(ParticlesCreate(PETSC_COMM_WORLD, FIELD_FOR_ALL, &sw));
+  PetscCall(ParticlesCreate(PETSC_COMM_WORLD, 3, FIELD_FOR_ALL, &sw));
+  const StateLayout lay = StateLayoutOf(3);
   std::vector<PetscInt> mine;
   for (PetscInt i = 0; i < N; i++)
     if (DomainOwner(&dom, &X[3 * i]) == rank) mine.push_back(i);
@@ -42,11 +43,11 @@ int main(int argc, char **argv)
   PetscCall(DMSwarmSetLocalSizes(sw, n, 16));
   ParticleFields f;
   PetscCall(ParticlesGetFields(sw, &f));
-  std::vector<PetscReal>  u(STATE_DOF * (n + 1)), f_m(n + 1);
+  std::vector<PetscReal>  u(lay.dof * (n + 1)), f_m(n + 1);
   std::vector<PetscInt>   f_kind(n + 1);
   std::vector<PetscInt64> f_gid(n + 1);
   for (PetscInt k = 0; k < n; k++) {
-    for (PetscInt d = 0; d < 3; d++) u[STATE_DOF * k + STATE_X + d] = f.u[STATE_DOF * k + STATE_X + d] = X[3 * mine[k] + d];
+    for (PetscInt d = 0; d < 3; d++) u[lay.dof * k + d] = f.u[lay.dof * k + d] = X[3 * mine[k] + d];
     f.m[k] = f_m[k] = 1;
     f.kind[k] = f_kind[k] = KIND_FLUID;
     f.gid[k] = f_gid[k] = mine[k];
@@ -54,7 +55,7 @@ int main(int argc, char **argv)
   PetscCall(ParticlesRestoreFields(sw, &f));
 
   Halo halo;
-  PetscCall(HaloCreate(&halo, radius + skin, radius + skin));
+  PetscCall(HaloCreate(&halo, lay, radius + skin, radius + skin));
   PetscCall(HaloBuild(&halo, &dom, PETSC_COMM_WORLD, n, u.data(), f_m.data(), f_kind.data(), f_kind.data(), f_gid.data(), NULL));
   // Ghosts against brute force: every (particle, shift by whole periods) image within the
   // width of the box, but the rank's own particles unshifted.
@@ -70,7 +71,7 @@ int main(int argc, char **argv)
           const PetscBool own = (PetscBool)(DomainOwner(&dom, &X[3 * i]) == rank && !s[0] && !s[1] && !s[2]);
           if (!own && HaloBoxDistance2(dom.box_lo, dom.box_hi, y) <= halo.width * halo.width) want.push_back({(PetscReal)i, y[0], y[1], y[2]});
         }
-  for (PetscInt g = 0; g < halo.n; g++) got.push_back({(PetscReal)halo.gid[g], halo.state[STATE_DOF * g], halo.state[STATE_DOF * g + 1], halo.state[STATE_DOF * g + 2]});
+  for (PetscInt g = 0; g < halo.n; g++) got.push_back({(PetscReal)halo.gid[g], halo.state[lay.dof * g], halo.state[lay.dof * g + 1], halo.state[lay.dof * g + 2]});
   std::sort(want.begin(), want.end());
   std::sort(got.begin(), got.end());
   if (got != want) bad_halo++; // ids and positions, the images' shifts included
@@ -81,7 +82,7 @@ int main(int argc, char **argv)
   const PetscInt  layers = (PetscInt)std::ceil(halo.width / PetscMin(dom.cell[0], PetscMin(dom.cell[1], dom.cell[2]))) + 1;
   std::vector<PetscInt64> gown(mine.begin(), mine.end());
   PetscCall(CellListCreate(&dom, layers, split, &cl));
-  PetscCall(CellListBuild(&cl, &dom, n, u.data(), gown.data(), halo.n, halo.state, halo.gid, STATE_DOF));
+  PetscCall(CellListBuild(&cl, &dom, 3, lay.dof, n, u.data(), gown.data(), halo.n, halo.state, halo.gid));
   const PetscInt         cap = CellListMaxCandidates(&cl);
   std::vector<NeighbourIndex> nb(cap);
   std::vector<PetscReal> dx(cap), dy(cap), dz(cap), r2(cap);

@@ -21,7 +21,9 @@ static PetscErrorCode GatherMoving(Sim *sim, std::map<PetscInt64, std::vector<Pe
   for (PetscInt i = 0; i < sim->st.n; i++)
     if (sim->st.kind[i] == KIND_MOVING) {
       loc.insert(loc.end(), {(PetscReal)sim->st.gid[i], (PetscReal)sim->st.group[i], (PetscReal)rank});
-      loc.insert(loc.end(), &u[STATE_DOF * i], &u[STATE_DOF * i + 3]);
+      PetscReal x[3];
+      StateVecGet(sim->st.lay.dim, &u[sim->st.lay.dof * i], x);
+      loc.insert(loc.end(), x, x + 3);
     }
   PetscCall(VecRestoreArrayRead(sim->st.U, &u));
   PetscMPIInt n = (PetscMPIInt)loc.size();

@@ -52,8 +52,9 @@ static void Compare(const std::map<PetscInt64, std::vector<PetscReal>> &a, const
       *same_ids = PETSC_FALSE;
       continue;
     }
-    for (PetscInt c = 0; c < STATE_DOF; c++) {
-      const PetscInt q = c < 3 ? 0 : (c < 6 ? 1 : 2);
+    const StateLayout lay = StateLayoutOf(((PetscInt)va.size() - 1) / 2);
+    for (PetscInt c = 0; c < lay.dof; c++) {
+      const PetscInt q = c < lay.v ? 0 : (c < lay.rho ? 1 : 2);
       diff[q]          = PetscMax(diff[q], std::fabs(va[c] - it->second[c]));
       scale[q]         = PetscMax(scale[q], std::fabs(va[c]));
     }
@@ -74,10 +75,14 @@ static PetscErrorCode Perturb(Sim *sim)
     if (sim->st.kind[i] != KIND_FLUID) continue;
     std::mt19937_64                        gen((unsigned long long)sim->st.gid[i] * 7919ULL + 17ULL);
     std::uniform_real_distribution<double> U(-1, 1);
-    for (PetscInt d = 0; d < 3; d++) u[STATE_DOF * i + d] += 0.2 * sim->geo.dp * U(gen);
-    for (PetscInt d = 3; d < 6; d++) u[STATE_DOF * i + d] = speed * U(gen);
-    if (sim->geo.dim == 2) u[STATE_DOF * i + 1] = u[STATE_DOF * i + 4] = 0; // in the x-z plane
-    u[STATE_DOF * i + 6] *= 1 + 0.01 * U(gen);
+    const StateLayout lay = sim->st.lay;
+    PetscReal        *ui  = &u[lay.dof * i], x[3], v[3];
+    StateVecGet(lay.dim, ui, x);
+    for (PetscInt d = 0; d < 3; d++) x[d] += 0.2 * sim->geo.dp * U(gen);
+    for (PetscInt d = 0; d < 3; d++) v[d] = speed * U(gen);
+    StateVecSet(lay.dim, ui, x); // in 2D in the x-z plane
+    StateVecSet(lay.dim, &ui[lay.v], v);
+    ui[lay.rho] *= 1 + 0.01 * U(gen);
   }
   PetscCall(VecRestoreArray(sim->st.U, &u));
   PetscCall(SimRebuild(sim, 0, 0.0));
@@ -110,7 +115,7 @@ static PetscErrorCode GatherVec(Sim *sim, Vec V, std::map<PetscInt64, std::vecto
 
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(V, &v));
-  PetscCall(Gather(sim, v, STATE_DOF, out));
+  PetscCall(Gather(sim, v, sim->st.lay.dof, out));
   PetscCall(VecRestoreArrayRead(V, &v));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -61,7 +61,7 @@ PetscErrorCode BodiesKinematics(Bodies *bo, const State *st, const PetscReal u[]
 // The force and moment on each body from the RHS arrays w (cell list cl), its accelerations,
 // and the CSV rows if due (collective).
 PetscErrorCode BodiesDynamics(Bodies *bo, const State *st, const Halo *halo, const RhsWork *w, const CellList *cl, PetscReal t);
-// The rates of the owned particles of the bodies into f (STATE_DOF each): those of the rigid motions.
+// The rates of the owned particles of the bodies into f (st->lay.dof each): those of the rigid motions.
 void BodiesRates(const Bodies *bo, const State *st, PetscReal f[]);
 // A row of body_NAME.csv at (step, t), from the next RHS evaluation.
 static inline void BodiesRequest(Bodies *bo, PetscInt step, PetscReal t)

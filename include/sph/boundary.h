@@ -70,7 +70,7 @@ PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw, const Do
 // The box of the points whose fluid this rank's mdbc fits read: the ghost nodes of its n owned
 // wall particles whose node lies within reach of the surface (|o| < 2 supports), x + o for a fixed
 // wall, the sphere of radius |o| about x for one that moves (its offset turns with the law or the
-// body); u: the state (STATE_DOF each). lo > hi when there are none, and without mdbc. With it,
+// body); u: the state (in the swarm's layout). lo > hi when there are none, and without mdbc. With it,
 // the halo sends the fluid within support + skin of this box (halo.h), not all within its width.
 PetscErrorCode BoundaryGhostNodeBox(const Boundary *bnd, DM sw, PetscReal support, PetscInt n, const PetscReal u[], const PetscInt kind[], PetscReal box[6]);
 // After a rebuild (particles sorted, halo built): the owned offsets from the swarm, the arrays

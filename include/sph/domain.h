@@ -96,8 +96,8 @@ static inline PetscMPIInt DomainOwner(const Domain *dom, const PetscReal x[3])
 PetscErrorCode DomainImbalance(const Domain *dom, PetscInt n, const PetscInt kind[], PetscReal *imbalance);
 // A new decomposition with the same process grid, cut where the work along each axis reaches
 // equal shares. Particles must be migrated afterwards.
-// x: positions, one every `stride` reals.
-PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal x[], PetscInt stride, const PetscInt kind[]);
+// u: the states of n particles, of layout lay.
+PetscErrorCode DomainBalance(Domain *dom, PetscInt n, const PetscReal u[], const StateLayout &lay, const PetscInt kind[]);
 
 // A checkpoint's part (checkpoint.h): the count of particles removed.
 static inline CheckpointValue DomainCheckpointValue(Domain *dom) { return CheckpointValue{"removed", PETSC_INT, &dom->removed}; }

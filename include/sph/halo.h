@@ -7,15 +7,16 @@
 #include "sph/domain.h"
 
 typedef struct {
+  StateLayout  lay;      // of the states
   PetscReal    width;    // the farthest a ghost can lie from the box: kernel support + skin, 3 supports + skin with mdbc
   PetscReal    near;     // kernel support + skin
   PetscMPIInt  nrank;    // ranks of the last build
   PetscReal   *nodes;    // their ghost-node boxes, 6 per rank (lo > hi: none)
   PetscSF      sf;       // roots: owned particles; leaves: ghost slots
-  MPI_Datatype unit;     // STATE_DOF reals
+  MPI_Datatype unit;     // one state: lay.dof reals
   PetscInt     n;        // number of ghosts
   PetscInt     cap;      // allocated ghost slots
-  PetscReal   *state;    // ghost state, STATE_DOF per ghost
+  PetscReal   *state;    // ghost state, lay.dof per ghost
   PetscReal   *m;        // ghost mass
   PetscInt    *kind;     // ghost kind
   PetscInt    *group;    // ghost group (the object that made it)
@@ -25,7 +26,7 @@ typedef struct {
   PetscReal   *shift;    // and the period added to their position, 3 per image
 } Halo;
 
-PetscErrorCode HaloCreate(Halo *halo, PetscReal width, PetscReal near);
+PetscErrorCode HaloCreate(Halo *halo, const StateLayout &lay, PetscReal width, PetscReal near);
 PetscErrorCode HaloDestroy(Halo *halo);
 // Squared distance from x to the box [lo, hi] (0 inside).
 static inline PetscReal HaloBoxDistance2(const PetscReal lo[3], const PetscReal hi[3], const PetscReal x[3])
@@ -40,7 +41,7 @@ static inline PetscReal HaloBoxDistance2(const PetscReal lo[3], const PetscReal 
 // Finds, for each owned particle and each of its periodic images, the ranks whose box lies
 // within `near` of it, or whose ghost-node box does if it is on the fluid side (this rank too,
 // for an image), builds the SF, and fills the ghosts' state, mass, kind, group and id from the
-// nown owned particles' u (STATE_DOF each), m, kind, group, gid. nodes: this rank's ghost-node
+// nown owned particles' u (lay.dof each), m, kind, group, gid. nodes: this rank's ghost-node
 // box (lo[3], hi[3]; NULL or lo > hi: none).
 PetscErrorCode HaloBuild(Halo *halo, const Domain *dom, MPI_Comm comm, PetscInt nown, const PetscReal u[], const PetscReal m[], const PetscInt kind[], const PetscInt group[], const PetscInt64 gid[], const PetscReal nodes[6]);
 // Refreshes the ghosts' state from the owned state u.

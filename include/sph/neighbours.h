@@ -43,9 +43,9 @@ static inline void CellListScratch(CellList *cl, PetscInt64 **wide, PetscInt **i
   *ints = cl->order;
   cl->np = 0; // the list is spent
 }
-// Bins n particles; x(i) = xa + i*stride for i < na, xb + (i-na)*stride after; gid likewise.
-PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt na, const PetscReal *xa, const PetscInt64 *gida,
-                             PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb, PetscInt stride);
+// Bins na + nb particles: positions of dim components (2D: x, z), one every stride reals, at xa
+// (na of them), then at xb; gid likewise.
+PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt dim, PetscInt stride, PetscInt na, const PetscReal *xa, const PetscInt64 *gida, PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb);
 
 // The position of sorted position s.
 static inline void CellListPosition(const CellList *cl, PetscInt s, PetscReal x[3])
