@@ -56,8 +56,10 @@ PetscErrorCode BoundaryCheck(MPI_Comm comm, const Boundary *bnd, DM sw, const Do
   for (PetscInt i = 0; i < f.n; i++)
     if (KindIsWall(f.kind[i])) {
       n[0]++;
-      n[1] += f.ghost[3 * i] != 0 || f.ghost[3 * i + 1] != 0 || f.ghost[3 * i + 2] != 0;
-      for (PetscInt d = 0; d < 3; d++) n[2 + d] += f.ghost[3 * i + d] != 0;
+      PetscReal o[3];
+      StateVecGet(f.lay.dim, &f.ghost[f.lay.dim * i], o);
+      n[1] += o[0] != 0 || o[1] != 0 || o[2] != 0;
+      for (PetscInt d = 0; d < 3; d++) n[2 + d] += o[d] != 0;
     }
   PetscCall(ParticlesRestoreFields(sw, &f));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, n, 5, MPIU_INT64, MPI_SUM, comm));
@@ -83,9 +85,10 @@ PetscErrorCode BoundaryGhostNodeBox(const Boundary *bnd, DM sw, PetscReal suppor
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < n; i++) {
     if (!KindIsWall(kind[i])) continue;
-    const PetscReal *o = &f.ghost[3 * i], o2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
-    PetscReal        x[3];
+    PetscReal o[3], x[3];
+    StateVecGet(f.lay.dim, &f.ghost[f.lay.dim * i], o);
     StateVecGet(f.lay.dim, &u[f.lay.dof * i], x);
+    const PetscReal o2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
     if (o2 == 0 || o2 > reach2) continue; // as BoundaryApply: no fit
     const bool      fixed = KindIsFixedWall(kind[i]);
     const PetscReal r     = std::sqrt(o2);
@@ -112,6 +115,7 @@ PetscErrorCode BoundaryRebuild(Boundary *bnd, DM sw, PetscInt nghost, PetscInt n
     PetscCall(PetscMalloc2(bnd->cap, &bnd->rho, bnd->cap, &bnd->fitted));
   }
   bnd->offset = f.ghost;
+  bnd->dim    = f.lay.dim;
   PetscCall(ParticlesRestoreFields(sw, &f));
   cap = bnd->ghost_cap;
   if (StateGrow(nghost, &cap)) {
@@ -217,8 +221,9 @@ static PetscErrorCode NormalsApply(Boundary *bnd, const MotionTable *laws, const
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= nown) continue;
-    PetscReal *n = &bnd->normal_own[3 * i], off[3] = {0, 0, 0};
-    if (KindIsWall(kind[s])) BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, &bnd->offset[3 * i], t, off);
+    PetscReal *n = &bnd->normal_own[3 * i], off0[3], off[3] = {0, 0, 0};
+    StateVecGet(bnd->dim, &bnd->offset[bnd->dim * i], off0);
+    if (KindIsWall(kind[s])) BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
     const PetscReal r = std::sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]);
     for (PetscInt d = 0; d < 3; d++) n[d] = r > 0 ? off[d] / r : 0;
   }
@@ -252,8 +257,8 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
       bnd->rho[i]    = rho[s];
       bnd->fitted[i] = false;
       if (!KindIsWall(kind[s])) continue;
-      const PetscReal *off0 = &bnd->offset[3 * i];
-      PetscReal        off[3];
+      PetscReal off0[3], off[3];
+      StateVecGet(bnd->dim, &bnd->offset[bnd->dim * i], off0);
       if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cell)) continue; // no fluid reaches it
       BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
       NeighbourIndex *nb;

@@ -460,7 +460,11 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     // A face is a seam only where the object spans the period: a body inside a periodic flow has faces.
     PetscBool seam[3];
     for (PetscInt d = 0; d < 3; d++) seam[d] = (PetscBool)(dom->periodic[d] && o->pbox[d] <= dom->lo[d] + 0.5 * geo->dp && o->pbox[d + 3] >= dom->hi[d] - 0.5 * geo->dp);
-    if (pf.ghost) GeometryGhostOffset(geo, s.group, seam, s.x, &pf.ghost[3 * i]);
+    if (pf.ghost) {
+      PetscReal off[3];
+      GeometryGhostOffset(geo, s.group, seam, s.x, off);
+      StateVecSet(lay.dim, &pf.ghost[lay.dim * i], off);
+    }
     ui[lay.rho] = PhysicsDensity(ph, HydrostaticPressure(geo, ph, s.group, s.x));
     pf.m[i]     = PhysicsParticleMass(ph, ui[lay.rho], geo->dp);
     pf.kind[i]  = o->kind;

@@ -46,8 +46,9 @@ static PetscErrorCode ForEachDataset(int where, const StateLayout &lay, Visit vi
   for (PetscInt k = 0; k < SPH_FIELD_COUNT; k++) {
     const ParticleFieldInfo *fi = &ParticleFieldList[k];
     const PetscInt           bs = FieldBs(fi->bs, lay);
+    const bool               vector = fi->bs == FIELD_BS_VECTOR;
     if (fi->flags & where)
-      if (PetscErrorCode e = visit(Dataset{fi->name, fi->field, bs, 0, bs, 0, fi->flags}, k)) return e;
+      if (PetscErrorCode e = visit(Dataset{fi->name, fi->field, vector ? 3 : bs, 0, bs, vector ? lay.dim : 0, fi->flags}, k)) return e;
   }
   return PETSC_SUCCESS;
 }

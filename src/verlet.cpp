@@ -21,7 +21,7 @@ static PetscErrorCode SolutionLayout(Vec U, StateLayout *lay)
 static PetscErrorCode HistoryCreate(TS ts, Vec *prev)
 {
   PetscInt    n;
-  StateLayout lay;
+  StateLayout lay = {};
 
   PetscFunctionBeginUser;
   PetscCall(SolutionLayout(ts->vec_sol, &lay));
@@ -45,7 +45,7 @@ static PetscErrorCode TSStep_SPHVerlet(TS ts)
   const PetscReal *f;
   PetscReal       *u, *p;
   PetscInt         n;
-  StateLayout      lay;
+  StateLayout      lay = {};
 
   PetscFunctionBeginUser;
   PetscCall(SolutionLayout(ts->vec_sol, &lay));

@@ -42,7 +42,8 @@ typedef struct {
   MdbcFallback fallback;
   PetscBool    push_only; // -sph_mdbc_push_only: a fallback wall acts with max(rho, rho0)
   PetscInt     cap, ghost_cap;
-  const PetscReal *offset; // owned particles' ghost-node offsets at t = 0, 3 each: the swarm's array, as State's (state.h)
+  const PetscReal *offset; // owned particles' ghost-node offsets at t = 0, dim each: the swarm's array, as State's (state.h)
+  PetscInt         dim;    // of the offsets (2D: x, z)
   PetscReal   *rho;       // owned particles' density for the pair loop (walls: extrapolated)
   PetscReal   *rho_ghost; // the ghosts', from their owners by the halo's SF
   bool        *fitted;    // owned particles: a wall whose density the pass set (not integrated)

@@ -60,10 +60,11 @@ static inline void StateVecSet(PetscInt dim, T *a, const T x[3])
 // The component that holds axis d (0 x, 1 y, 2 z) in a vector of dim components; -1 for y in 2D.
 static inline PetscInt StateAxis(PetscInt dim, PetscInt d) { return dim == 3 ? d : (d == 1 ? -1 : d / 2); }
 
-// Block sizes that depend on the layout, in the field list below: the state block, and the
+// Block sizes that depend on the layout, in the field list below: the state block, the
 // Verlet history (v and rho).
-enum { FIELD_BS_STATE = -1, FIELD_BS_HISTORY = -2 };
-static inline PetscInt FieldBs(PetscInt bs, const StateLayout &lay) { return bs == FIELD_BS_STATE ? lay.dof : (bs == FIELD_BS_HISTORY ? lay.dim + 1 : bs); }
+// Verlet history (v and rho), and a vector (dim components; the files hold 3, y = 0 in 2D).
+enum { FIELD_BS_STATE = -1, FIELD_BS_HISTORY = -2, FIELD_BS_VECTOR = -3 };
+static inline PetscInt FieldBs(PetscInt bs, const StateLayout &lay) { return bs == FIELD_BS_STATE ? lay.dof : (bs == FIELD_BS_HISTORY ? lay.dim + 1 : (bs == FIELD_BS_VECTOR ? lay.dim : bs)); }
 
 // The particle fields, one line each: member of ParticleFields, field and dataset name,
 // components (or FIELD_BS_*), C type, PETSc type, where it is written. Snapshots list the state's parts
@@ -76,7 +77,7 @@ static inline PetscInt FieldBs(PetscInt bs, const StateLayout &lay) { return bs 
   F(group, "group", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* the object that made it */ \
   F(gid, "id", 1, PetscInt64, PETSC_INT64, FIELD_SNAPSHOT | FIELD_CHECKPOINT | FIELD_SWARM_PID) /* global id, never changes */ \
   F(x0, "initial_position", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_FOR_MOTION) /* at t = 0 (laws, floating bodies) */ \
-  F(ghost, "ghost_offset", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_MDBC) /* walls: to the mDBC ghost node at t = 0 */ \
+  F(ghost, "ghost_offset", FIELD_BS_VECTOR, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_MDBC) /* walls: to the mDBC ghost node at t = 0 */ \
   F(prev, "previous_state", FIELD_BS_HISTORY, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_VERLET) /* v and rho one step back (verlet.h) */
 
 // Field names, for the modules that address one field.
