@@ -7,6 +7,7 @@ PetscErrorCode CellListCreate(const Domain *dom, PetscInt layers, PetscInt split
   PetscCheck(split >= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "cell split %" PetscInt_FMT " must be at least 1", split);
   PetscCall(PetscMemzero(cl, sizeof(*cl)));
   cl->split = split;
+  cl->dim   = dom->dim;
   cl->reach = split; // sub-cells are >= support/split wide
   cl->ncell = 1;
   for (PetscInt d = 0; d < 3; d++) {
@@ -78,7 +79,7 @@ PetscErrorCode CellListReserve(CellList *cl, PetscInt np)
   if (StateGrow(np, &cap)) {
     PetscCall(PetscFree2(cl->order, cl->xs));
     cl->cap = cap;
-    PetscCall(PetscMalloc2(cl->cap, &cl->order, 3 * cl->cap + 3, &cl->xs)); // 3 past the last z: CellListCollectRow's loads
+    PetscCall(PetscMalloc2(cl->cap, &cl->order, cl->dim * cl->cap + 3, &cl->xs)); // 3 past the last z: CellListCollectRow's loads
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -96,7 +97,7 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt dim, Pets
   // Counting sort by cell, particles clamped to the local grid; threads scatter in any order,
   // then each cell is ordered by (global id, input index), which fixes the result. Each
   // particle's cell is held in the positions' array until the positions are copied in.
-  static_assert(sizeof(PetscInt) <= 3 * sizeof(PetscReal), "a cell index fits in a particle's positions");
+  static_assert(sizeof(PetscInt) <= 2 * sizeof(PetscReal), "a cell index fits in a particle's positions");
   PetscInt *start = cl->start, *cellof = (PetscInt *)cl->xs, *order = cl->order;
 #pragma omp parallel for schedule(static)
   for (PetscInt i = 0; i < np; i++) {
@@ -130,13 +131,13 @@ PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt dim, Pets
       for (; t > start[c] && before(o, order[t - 1]); t--) order[t] = order[t - 1];
       order[t] = o;
     }
-  PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap;
+  PetscReal *xs = cl->xs, *ys = cl->dim == 3 ? xs + cl->cap : NULL, *zs = xs + (cl->dim - 1) * cl->cap;
 #pragma omp parallel for schedule(static)
   for (PetscInt s = 0; s < np; s++) {
     PetscReal x[3];
     position(order[s], x);
     xs[s] = x[0];
-    ys[s] = x[1];
+    if (ys) ys[s] = x[1];
     zs[s] = x[2];
   }
   PetscCall(PetscLogEventEnd(SPH_Neighbours, 0, 0, 0, 0));

@@ -23,7 +23,8 @@ typedef struct {
   PetscInt   np, cap;     // particles binned, allocated
   PetscInt  *start;       // ncell+1: particles of cell c are sorted positions start[c] .. start[c+1]-1
   PetscInt  *order;       // sorted position -> input index (owned first, then ghosts)
-  PetscReal *xs;          // positions in sorted order, by component: x of each, then y (from cap on), then z (from 2 cap)
+  PetscInt   dim;         // of the positions: 2D holds no y
+  PetscReal *xs;          // positions in sorted order, by component: x of each, then y (from cap on, 3D only), then z
   PetscInt   nthreads;    // the threads of the build's scans over the cells, and
   PetscInt  *tsum;        // their blocks' sums
 } CellList;
@@ -38,7 +39,7 @@ PetscErrorCode CellListReserve(CellList *cl, PetscInt np);
 // rebuild can use them until the next build.
 static inline void CellListScratch(CellList *cl, PetscInt64 **wide, PetscInt **ints)
 {
-  static_assert(sizeof(PetscInt64) <= 3 * sizeof(PetscReal), "a 64-bit item fits in a particle's positions");
+  static_assert(sizeof(PetscInt64) <= 2 * sizeof(PetscReal), "a 64-bit item fits in a particle's positions");
   *wide = (PetscInt64 *)cl->xs;
   *ints = cl->order;
   cl->np = 0; // the list is spent
@@ -47,10 +48,22 @@ static inline void CellListScratch(CellList *cl, PetscInt64 **wide, PetscInt **i
 // (na of them), then at xb; gid likewise.
 PetscErrorCode CellListBuild(CellList *cl, const Domain *dom, PetscInt dim, PetscInt stride, PetscInt na, const PetscReal *xa, const PetscInt64 *gida, PetscInt nb, const PetscReal *xb, const PetscInt64 *gidb);
 
-// The position of sorted position s.
+// The positions' components x, y (3D) and z: the arrays from sorted position 0 on.
+static inline void CellListComponents(const CellList *cl, const PetscReal **xs, const PetscReal **ys, const PetscReal **zs)
+{
+  *xs = cl->xs;
+  *ys = cl->dim == 3 ? cl->xs + cl->cap : NULL;
+  *zs = cl->xs + (cl->dim - 1) * cl->cap;
+}
+
+// The position of sorted position s (y = 0 in 2D).
 static inline void CellListPosition(const CellList *cl, PetscInt s, PetscReal x[3])
 {
-  for (PetscInt d = 0; d < 3; d++) x[d] = cl->xs[d * cl->cap + s];
+  const PetscReal *xs, *ys, *zs;
+  CellListComponents(cl, &xs, &ys, &zs);
+  x[0] = xs[s];
+  x[1] = ys ? ys[s] : 0;
+  x[2] = zs[s];
 }
 
 // The local cell of sorted position s (< np): the one whose range holds it.
@@ -102,15 +115,21 @@ static constexpr CellListLeftPack kCellListLeftPack = CellListMakeLeftPack();
 // The candidates t0 .. t1-1 within sqrt(r2max) of (xi, yi, zi), t != skip, appended to nb[]
 // and r2[] from n on, four at a time: r2 as the portable loop computes it, the lanes in reach
 // packed to the front and stored whole (the lists have room for 4 past the candidates, and the
-// positions' array for 3 past the last particle). Returns the new n.
+// positions' array for 3 past the last particle). Y: the positions have a y component (3D; in
+// 2D the sum is that of y = 0). Returns the new n.
+template <bool Y>
 __attribute__((noinline)) static PetscInt CellListCollectRow(const PetscReal *xs, const PetscReal *ys, const PetscReal *zs, PetscReal xi, PetscReal yi, PetscReal zi, PetscInt t0, PetscInt t1, PetscInt skip, PetscReal r2max, PetscInt n, NeighbourIndex nb[], PetscReal r2[])
 {
   const __m256d vx = _mm256_set1_pd(xi), vy = _mm256_set1_pd(yi), vz = _mm256_set1_pd(zi), vr2 = _mm256_set1_pd(r2max);
   const __m256i vskip = _mm256_set1_epi64x(skip), vend = _mm256_set1_epi64x(t1), four = _mm256_set1_epi64x(4);
   __m256i       vt    = _mm256_setr_epi64x(t0, t0 + 1, t0 + 2, t0 + 3);
   for (PetscInt t = t0; t < t1; t += 4) {
-    const __m256d ex = _mm256_sub_pd(vx, _mm256_loadu_pd(xs + t)), ey = _mm256_sub_pd(vy, _mm256_loadu_pd(ys + t)), ez = _mm256_sub_pd(vz, _mm256_loadu_pd(zs + t));
-    const __m256d e2   = _mm256_fmadd_pd(ez, ez, _mm256_fmadd_pd(ex, ex, _mm256_mul_pd(ey, ey))); // as GCC contracts the portable sum
+    const __m256d ex = _mm256_sub_pd(vx, _mm256_loadu_pd(xs + t)), ez = _mm256_sub_pd(vz, _mm256_loadu_pd(zs + t));
+    __m256d       e2;
+    if constexpr (Y) {
+      const __m256d ey = _mm256_sub_pd(vy, _mm256_loadu_pd(ys + t));
+      e2               = _mm256_fmadd_pd(ez, ez, _mm256_fmadd_pd(ex, ex, _mm256_mul_pd(ey, ey))); // as GCC contracts the portable sum
+    } else e2 = _mm256_fmadd_pd(ez, ez, _mm256_mul_pd(ex, ex)); // the same with ey = 0
     const __m256i keep = _mm256_andnot_si256(_mm256_cmpeq_epi64(vt, vskip), _mm256_and_si256(_mm256_castpd_si256(_mm256_cmp_pd(e2, vr2, _CMP_LT_OQ)), _mm256_cmpgt_epi64(vend, vt)));
     const int     m    = _mm256_movemask_pd(_mm256_castsi256_pd(keep));
     const __m256i perm = _mm256_load_si256((const __m256i *)kCellListLeftPack.idx[m]);
@@ -134,7 +153,8 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
 {
   const PetscInt   ci = cell % cl->n[0], cj = (cell / cl->n[0]) % cl->n[1], ck = cell / (cl->n[0] * cl->n[1]);
   const PetscReal  xi = x[0], yi = x[1], zi = x[2];
-  const PetscReal *xs = cl->xs, *ys = xs + cl->cap, *zs = ys + cl->cap; // by component: the candidates' loads are contiguous
+  const PetscReal *xs, *ys, *zs; // by component: the candidates' loads are contiguous
+  CellListComponents(cl, &xs, &ys, &zs);
   const PetscInt   R  = cl->reach;
   PetscInt         n = 0;
 #ifndef SPH_COLLECT_AVX2
@@ -153,13 +173,21 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
       const PetscInt row = (k * cl->n[1] + j) * cl->n[0];
       const PetscInt t0 = cl->start[row + PetscMax(ci - R, 0)], t1 = cl->start[row + PetscMin(ci + R, cl->n[0] - 1) + 1];
 #ifdef SPH_COLLECT_AVX2
-      n = CellListCollectRow(xs, ys, zs, xi, yi, zi, t0, t1, skip, r2max, n, nb, r2);
+      n = ys ? CellListCollectRow<true>(xs, ys, zs, xi, yi, zi, t0, t1, skip, r2max, n, nb, r2) : CellListCollectRow<false>(xs, ys, zs, xi, yi, zi, t0, t1, skip, r2max, n, nb, r2);
 #else
       PetscReal *e2 = r2 + m + (p1 - p0) - t0; // this row's distances, after the previous row's
+      if (ys) {
   #pragma omp simd
-      for (PetscInt t = t0; t < t1; t++) {
-        const PetscReal ex = xi - xs[t], ey = yi - ys[t], ez = zi - zs[t];
-        e2[t] = ex * ex + ey * ey + ez * ez;
+        for (PetscInt t = t0; t < t1; t++) {
+          const PetscReal ex = xi - xs[t], ey = yi - ys[t], ez = zi - zs[t];
+          e2[t] = ex * ex + ey * ey + ez * ez;
+        }
+      } else {
+  #pragma omp simd
+        for (PetscInt t = t0; t < t1; t++) {
+          const PetscReal ex = xi - xs[t], ez = zi - zs[t];
+          e2[t] = ex * ex + ez * ez;
+        }
       }
       m += p1 - p0; // the previous row, compacted while this row's stores retire
       compact();
@@ -175,7 +203,7 @@ static inline PetscInt CellListNeighboursOf(const CellList *cl, const PetscReal 
   for (PetscInt q = 0; q < n; q++) {
     const NeighbourIndex t = nb[q];
     dx[q] = xi - xs[t];
-    dy[q] = yi - ys[t];
+    dy[q] = ys ? yi - ys[t] : 0;
     dz[q] = zi - zs[t];
   }
   return n;
