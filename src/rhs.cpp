@@ -46,14 +46,15 @@ PetscErrorCode RhsDestroy(Rhs *rhs)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt n, PetscInt ncell, bool wall_cells)
+static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt dim, PetscInt n, PetscInt ncell, bool wall_cells)
 {
   PetscFunctionBeginUser;
   PetscInt cap = w->cap;
+  w->dim       = dim;
   if (StateGrow(n, &cap)) {
     PetscCall(PetscFree6(w->v, w->rho, w->c, w->P, w->V, w->kind));
     w->cap = cap;
-    PetscCall(PetscMalloc6(3 * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->c, w->cap, &w->P, w->cap, &w->V, w->cap, &w->kind));
+    PetscCall(PetscMalloc6(dim * w->cap, &w->v, w->cap, &w->rho, w->cap, &w->c, w->cap, &w->P, w->cap, &w->V, w->cap, &w->kind));
   }
   if (ncell > w->ncell_cap) { // a rebalance may give the rank a larger cell grid
     PetscCall(PetscFree(w->active));
@@ -111,13 +112,15 @@ static inline PetscInt DropWalls(const KindCode kind[], PetscInt n, NeighbourInd
 
 // Adds neighbour q of sorted position s to the sums. A function of its own so that its arrays
 // are scalarised after inlining (an OpenMP simd loop cannot vectorise arrays declared in its body),
-// and always inlined: a call in the loop stops its vectorisation.
-template <KernelType K, bool Series, unsigned Opt>
+// and always inlined: a call in the loop stops its vectorisation. Y: the positions and
+// velocities have a y component (3D); in 2D it is a constant 0, and the y terms drop out.
+template <KernelType K, bool Series, unsigned Opt, bool Y>
 __attribute__((always_inline)) static inline void PairAdd(const Physics *ph, const RhsWork *w, PetscInt s, PetscReal p_s, bool fluid, PetscInt q, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PetscReal &drho, PetscReal &a0, PetscReal &a1, PetscReal &a2, PetscReal &x0, PetscReal &x1, PetscReal &x2, PetscReal &mu, PetscReal &s0, PetscReal &s1, PetscReal &s2, PetscReal &g0, PetscReal &g1, PetscReal &g2, PetscReal &dr)
 {
+  constexpr PetscInt   D = Y ? 3 : 2; // velocity components
   const NeighbourIndex t = nb[q];
-  const PetscReal dx[3] = {bx[q], by[q], bz[q]};
-  const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
+  const PetscReal      dx[3] = {bx[q], Y ? by[q] : 0.0, bz[q]};
+  const PetscReal      dv[3] = {w->v[D * s] - w->v[D * t], Y ? w->v[D * s + 1] - w->v[D * t + 1] : 0.0, w->v[D * s + D - 1] - w->v[D * t + D - 1]};
   const PairParticle a = {w->rho[s], p_s, std::fabs(w->c[s]), 0.0, w->P[s], w->V[s]}, b = {w->rho[t], 0.0, std::fabs(w->c[t]), w->V[t] * w->rho[t], w->P[t], w->V[t]}; // b's pressure acts through P; a's mass is not used
   PairSum            one = {0, {0, 0, 0}, {0, 0, 0}, 0, {0, 0, 0}, {0, 0, 0}, 0};
   const PetscReal    nt[3] = {(Opt & PAIR_WALL_SLIP) ? w->normal[3 * t] : 0.0, (Opt & PAIR_WALL_SLIP) ? w->normal[3 * t + 1] : 0.0, (Opt & PAIR_WALL_SLIP) ? w->normal[3 * t + 2] : 0.0};
@@ -143,34 +146,35 @@ __attribute__((always_inline)) static inline void PairAdd(const Physics *ph, con
 
 // The sum of PairInteraction over the n neighbours of sorted position s, in SIMD lanes. Out of
 // line (one call per particle), so that tools/vec_report can check that it is vectorised.
-template <KernelType K, bool Series, unsigned Opt>
+template <KernelType K, bool Series, unsigned Opt, bool Y>
 __attribute__((noinline)) static void NeighbourSum(const Physics *ph, const RhsWork *w, PetscInt s, PetscReal p_s, bool fluid, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
   PetscReal drho = 0, a0 = 0, a1 = 0, a2 = 0, x0 = 0, x1 = 0, x2 = 0, mu = 0, s0 = 0, s1 = 0, s2 = 0, g0 = 0, g1 = 0, g2 = 0, dr = 0;
 #pragma omp simd reduction(+ : drho, a0, a1, a2, x0, x1, x2, s0, s1, s2, g0, g1, g2, dr) reduction(max : mu)
-  for (PetscInt q = 0; q < n; q++) PairAdd<K, Series, Opt>(ph, w, s, p_s, fluid, q, nb, bx, by, bz, br2, drho, a0, a1, a2, x0, x1, x2, mu, s0, s1, s2, g0, g1, g2, dr);
+  for (PetscInt q = 0; q < n; q++) PairAdd<K, Series, Opt, Y>(ph, w, s, p_s, fluid, q, nb, bx, by, bz, br2, drho, a0, a1, a2, x0, x1, x2, mu, s0, s1, s2, g0, g1, g2, dr);
   *sum = {drho, {a0, a1, a2}, {x0, x1, x2}, mu, {s0, s1, s2}, {g0, g1, g2}, dr};
 }
 
 typedef void (*NeighbourSumFn)(const Physics *, const RhsWork *, PetscInt, PetscReal, bool, PetscInt, const NeighbourIndex[], const PetscReal[], const PetscReal[], const PetscReal[], const PetscReal[], PairSum *);
 
-// NeighbourSum<K> for every series test and set of pair options, indexed by opt + PAIR_OPTS series.
+// NeighbourSum<K> for every dimension, series test and set of pair options, indexed by
+// opt + PAIR_OPTS (series + 2 (dim == 3)).
 template <KernelType K, unsigned... I>
 static constexpr std::array<NeighbourSumFn, sizeof...(I)> NeighbourSumTable(std::integer_sequence<unsigned, I...>)
 {
-  return {&NeighbourSum<K, (I >= PAIR_OPTS), I % PAIR_OPTS>...};
+  return {&NeighbourSum<K, (I / PAIR_OPTS) % 2 == 1, I % PAIR_OPTS, (I >= 2 * PAIR_OPTS)>...};
 }
 
 // NeighbourSum with the series test and the pair options fixed at compile time.
 template <KernelType K>
 static inline void NeighbourSumK(const Physics *ph, const RhsWork *w, PetscInt s, bool fluid, bool slip, PetscInt n, const NeighbourIndex nb[], const PetscReal bx[], const PetscReal by[], const PetscReal bz[], const PetscReal br2[], PairSum *sum)
 {
-  static constexpr auto table  = NeighbourSumTable<K>(std::make_integer_sequence<unsigned, 2 * PAIR_OPTS>());
+  static constexpr auto table  = NeighbourSumTable<K>(std::make_integer_sequence<unsigned, 4 * PAIR_OPTS>());
   const PetscReal       p_s    = PhysicsPressure(ph, w->rho[s]); // the EOS's, as the RHS arrays' P
   const bool            series = p_s >= ph->p_series;
   const unsigned        opt    = (ph->dissipation == DISSIPATION_RIEMANN ? PAIR_RIEMANN : 0) | (ph->shift_coef > 0 && fluid ? PAIR_SHIFT : 0) |
                        (!fluid || ph->delta_coef == 0 ? PAIR_NO_DIFFUSION : 0) | (!fluid || ph->eps_xsph == 0 ? PAIR_NO_XSPH : 0) | (slip ? PAIR_WALL_SLIP : 0); // these act on fluid particles only
-  table[opt + PAIR_OPTS * series](ph, w, s, p_s, fluid, n, nb, bx, by, bz, br2, sum);
+  table[opt + PAIR_OPTS * (series + 2 * (w->dim == 3))](ph, w, s, p_s, fluid, n, nb, bx, by, bz, br2, sum);
 }
 
 // NeighbourSum with the kernel fixed at compile time as well; slip: a fluid particle with a wall
@@ -195,7 +199,7 @@ static void Gather(Rhs *rhs, const State *st, const Halo *halo, const CellList *
     const PetscInt   i  = cl->order[s];
     const StateLayout lay = st->lay;
     const PetscReal  *ui  = i < nown ? &u[lay.dof * i] : &halo->state[lay.dof * (i - nown)];
-    StateVecGet(lay.dim, &ui[lay.v], &w->v[3 * s]);
+    for (PetscInt d = 0; d < lay.dim; d++) w->v[lay.dim * s + d] = ui[lay.v + d];
     w->kind[s]  = (KindCode)(i < nown ? st->kind[i] : halo->kind[i - nown]);
     PairParticleSetEOS(rhs->ph, s, ui[lay.rho], i < nown ? st->m[i] : halo->m[i - nown], KindFlows(w->kind[s]), w->rho, w->c, w->P, w->V);
   }
@@ -219,10 +223,11 @@ static inline PetscReal FinishParticle(const Rhs *rhs, const State *st, const Ce
     const PetscReal damp = BodyForceDamping(rhs->bf, xs);
     PetscReal       du[3] = {0, 0, 0};
     if (ph->shift_coef > 0) PhysicsShiftingVelocity(ph, rhs->u_ref, sum, du);
-    PetscReal dx[3], a[3];
+    PetscReal dx[3], a[3], v[3];
+    RhsVelocity(w, s, v);
     for (PetscInt d = 0; d < 3; d++) {
-      dx[d] = w->v[3 * s + d] + ph->eps_xsph * sum.xsph[d] + du[d];
-      a[d]  = sum.acc[d] + BodyForceComponent(ph, rhs->bf, xs, d) - damp * w->v[3 * s + d];
+      dx[d] = v[d] + ph->eps_xsph * sum.xsph[d] + du[d];
+      a[d]  = sum.acc[d] + BodyForceComponent(ph, rhs->bf, xs, d) - damp * v[d];
     }
     StateVecSet(lay.dim, fi, dx);
     StateVecSet(lay.dim, &fi[lay.v], a);
@@ -271,7 +276,11 @@ static void PairLoop(Rhs *rhs, const State *st, const CellList *cl, PetscReal t,
       amax  = PetscMax(amax, FinishParticle(rhs, st, cl, i, s, t, sum, &f[st->lay.dof * i]));
       cmax  = PetscMax(cmax, std::fabs(w->c[s]));
       mumax = PetscMax(mumax, sum.mu_max);
-      if (RhsFlows(w, s)) vmax = PetscMax(vmax, w->v[3 * s] * w->v[3 * s] + w->v[3 * s + 1] * w->v[3 * s + 1] + w->v[3 * s + 2] * w->v[3 * s + 2]);
+      if (RhsFlows(w, s)) {
+        PetscReal v[3];
+        RhsVelocity(w, s, v);
+        vmax = PetscMax(vmax, v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      }
     }
   }
   *mx     = RhsMaxima{amax, cmax, mumax, std::sqrt(vmax)};
@@ -297,7 +306,7 @@ PetscErrorCode RhsEvaluate(Rhs *rhs, const State *st, Halo *halo, CellList *cl, 
   PetscCall(HaloUpdateBegin(halo, u));
   PetscCall(HaloUpdateEnd(halo, u));
   PetscCall(CellListBuild(cl, rhs->dom, st->lay.dim, st->lay.dof, st->n, u, st->gid, halo->n, halo->state, halo->gid));
-  PetscCall(RhsWorkReserve(w, cl->np, cl->ncell, rhs->bnd->normals));
+  PetscCall(RhsWorkReserve(w, st->lay.dim, cl->np, cl->ncell, rhs->bnd->normals));
   Gather(rhs, st, halo, cl, u);
   // A fixed wall particle with no moving particle in reach has nothing to compute; a fluid
   // particle with no wall in reach needs no normals.

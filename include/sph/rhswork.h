@@ -8,6 +8,7 @@
 // Per-particle arrays in cell-sorted order (owned + ghosts), refilled in each evaluation.
 typedef struct {
   PetscInt   cap;
+  PetscInt   dim;       // of the velocities v (2D: x, z)
   PetscReal *v, *rho;
   PetscReal *c;         // the speed of sound, negative for a particle that does not flow (KindFlows):
                         // the pair loop's fluid-pair mask comes with a value it gathers anyway
@@ -19,6 +20,9 @@ typedef struct {
   PetscInt   ncell_cap; // cells active has room for
   NeighbourLists lists; // per thread, for the pair loop and the mdbc fits
 } RhsWork;
+
+// The velocity of sorted position s as x, y, z (y = 0 in 2D).
+static inline void RhsVelocity(const RhsWork *w, PetscInt s, PetscReal v[3]) { StateVecGet(w->dim, &w->v[w->dim * s], v); }
 
 // Whether the particle at sorted position s flows (KindFlows), from the sign of its c.
 static inline bool RhsFlows(const RhsWork *w, PetscInt s) { return w->c[s] > 0; }
@@ -46,7 +50,10 @@ static inline PetscInt RhsWallForce(const Physics *ph, const RhsWork *w, const C
     const NeighbourIndex t = nb[q];
     if (!pulls(t)) continue;
     const PetscReal dx[3] = {bx[q], by[q], bz[q]};
-    const PetscReal dv[3] = {w->v[3 * s] - w->v[3 * t], w->v[3 * s + 1] - w->v[3 * t + 1], w->v[3 * s + 2] - w->v[3 * t + 2]};
+    PetscReal       vs[3], vt[3];
+    RhsVelocity(w, s, vs);
+    RhsVelocity(w, t, vt);
+    const PetscReal dv[3] = {vs[0] - vt[0], vs[1] - vt[1], vs[2] - vt[2]};
     PairLoad(ph, dx, std::sqrt(br2[q]), dv, a, RhsPairParticle(ph, w, t), w->normal ? &w->normal[3 * s] : PairNoNormal, fp, fv);
     acted++;
   }
