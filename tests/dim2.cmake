@@ -17,6 +17,10 @@ set(RESTART_CASE_2D ${SMALL_DAM_2D} -sph_output_interval 0.004 -sph_probe_interv
 list(REMOVE_ITEM RESTART_CASE_2D -ts_max_steps 300)
 add_test(NAME restart_2d_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_2d_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE_2D})
 set_tests_properties(restart_2d_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
+# The Verlet scheme, whose history (v and rho, 3 values per particle in 2D) the checkpoint carries.
+sph_mpi_test(parallel_2d_verlet_np3 3 $<TARGET_FILE:test_parallel> ${SMALL_DAM_2D} -ts_type sphverlet -test_dir parallel_2d_verlet_np3)
+add_test(NAME restart_2d_verlet_np2_to_np3 COMMAND ${RESTART} equal --np 2 --np-restart 3 --dir restart_2d_verlet_np2_to_np3 -- ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:sph> ${RESTART_CASE_2D} -ts_type sphverlet)
+set_tests_properties(restart_2d_verlet_np2_to_np3 PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 
 # Still water at dp = H/20: the criteria of the 3D tank (hydrostatic pressure within 3 % RMS,
 # rest below 1e-3 sqrt(gH), the start-up period within 15 % of 4H/c0).

@@ -40,7 +40,6 @@ typedef struct {
   PetscInt dim, dof, v, rho;
 } StateLayout;
 static inline StateLayout StateLayoutOf(PetscInt dim) { return StateLayout{dim, 2 * dim + 1, dim, 2 * dim}; }
-enum { STATE_DOF_MAX = 7 }; // the 3D block's
 
 // A vector of dim components (2D: x, z) as x, y, z (y = 0 in 2D), and back (y dropped).
 template <class T>
@@ -61,7 +60,6 @@ static inline void StateVecSet(PetscInt dim, T *a, const T x[3])
 static inline PetscInt StateAxis(PetscInt dim, PetscInt d) { return dim == 3 ? d : (d == 1 ? -1 : d / 2); }
 
 // Block sizes that depend on the layout, in the field list below: the state block, the
-// Verlet history (v and rho).
 // Verlet history (v and rho), and a vector (dim components; the files hold 3, y = 0 in 2D).
 enum { FIELD_BS_STATE = -1, FIELD_BS_HISTORY = -2, FIELD_BS_VECTOR = -3 };
 static inline PetscInt FieldBs(PetscInt bs, const StateLayout &lay) { return bs == FIELD_BS_STATE ? lay.dof : (bs == FIELD_BS_HISTORY ? lay.dim + 1 : (bs == FIELD_BS_VECTOR ? lay.dim : bs)); }
@@ -104,8 +102,7 @@ typedef struct {
   int         flags;
 } StatePart;
 static inline PetscInt StatePartOffset(const StatePart &p, const StateLayout &lay) { return p.part == STATE_PART_X ? 0 : (p.part == STATE_PART_V ? lay.v : lay.rho); }
-// Components in the block, and in the files.
-static inline PetscInt StatePartBs(const StatePart &p, const StateLayout &lay) { return p.part == STATE_PART_RHO ? 1 : lay.dim; }
+// Components in the files.
 static inline PetscInt StatePartFileBs(const StatePart &p) { return p.part == STATE_PART_RHO ? 1 : 3; }
 enum { STATE_PARTS = 4 };
 extern const StatePart StateParts[STATE_PARTS];
