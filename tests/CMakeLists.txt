@@ -196,10 +196,10 @@ add_test(NAME validate_waves_fit COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME validate_buchner_check COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_validate_buchner.py ${SPH_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate.py validate_buchner_check)
 include(${CMAKE_CURRENT_SOURCE_DIR}/physics.cmake)
 
-# The progress line of a 10-30 s run (the built-in case's first 0.06 s): interval, throughput
-# and ETA parsed and checked.
+# The progress line of a 10-30 s run (the built-in case's first 0.12 s: 12 s here; its first
+# 0.06 s took 5-7 s, too few lines at one per 2 s): interval, throughput and ETA parsed and checked.
 add_test(NAME progress_line COMMAND ${SPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py --
-  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> -ts_max_time 0.06 -sph_output_interval -1 -sph_checkpoint_final false -sph_output_dir progress_output ${SPH_OPTS})
+  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:sph> -ts_max_time 0.12 -sph_output_interval -1 -sph_checkpoint_final false -sph_output_dir progress_output ${SPH_OPTS})
 set_tests_properties(progress_line PROPERTIES ENVIRONMENT "${SPH_TEST_ENV}")
 include(${CMAKE_CURRENT_SOURCE_DIR}/validation.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/loads.cmake)
