@@ -77,8 +77,9 @@ static PetscErrorCode InitialVelocities(const Bodies *bo, DM sw)
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
     if (f.kind[i] != KIND_FLOATING) continue;
-    PetscReal x[3], v[3], a[3];
-    RigidEvaluate(&bo->body[bo->of_group[f.group[i]]].rm, &f.x0[3 * i], x, v, a);
+    PetscReal x0[3], x[3], v[3], a[3];
+    StateVecGet(f.lay.dim, &f.x0[f.lay.dim * i], x0);
+    RigidEvaluate(&bo->body[bo->of_group[f.group[i]]].rm, x0, x, v, a);
     StateVecSet(f.lay.dim, &f.u[f.lay.dof * i + f.lay.v], v);
   }
   PetscCall(ParticlesRestoreFields(sw, &f));
@@ -110,7 +111,7 @@ PetscErrorCode BodiesSetUp(MPI_Comm comm, Geometry *geo, const Physics *ph, cons
   PetscCall(ParticlesGetFields(sw, &f));
   st.comm = comm, st.n = f.n, st.kind = f.kind, st.group = f.group, st.gid = f.gid;
   PetscCall(GatherBodies(bo, &st, 3, [&](PetscInt i, PetscReal *r) {
-    for (PetscInt d = 0; d < 3; d++) r[d] = f.x0[3 * i + d];
+    StateVecGet(f.lay.dim, &f.x0[f.lay.dim * i], r);
     return true;
   }));
   PetscCall(ParticlesRestoreFields(sw, &f));
@@ -244,7 +245,7 @@ PetscErrorCode BodiesKinematics(Bodies *bo, const State *st, const PetscReal u[]
     const PetscReal *ui = &u[st->lay.dof * i];
     StateVecGet(st->lay.dim, ui, r);
     StateVecGet(st->lay.dim, &ui[st->lay.v], r + 3);
-    for (PetscInt d = 0; d < 3; d++) r[6 + d] = st->x0[3 * i + d];
+    StateVecGet(st->lay.dim, &st->x0[st->lay.dim * i], r + 6);
     return true;
   }));
   PetscCallMPI(MPI_Comm_rank(st->comm, &rank));
@@ -366,8 +367,9 @@ void BodiesRates(const Bodies *bo, const State *st, PetscReal f[])
   if (!bo->n) return;
   for (PetscInt i = 0; i < st->n; i++) {
     if (st->kind[i] != KIND_FLOATING) continue;
-    PetscReal x[3], v[3], a[3];
-    RigidEvaluate(&bo->body[bo->of_group[st->group[i]]].rm, &st->x0[3 * i], x, v, a);
+    PetscReal x0[3], x[3], v[3], a[3];
+    StateVecGet(st->lay.dim, &st->x0[st->lay.dim * i], x0);
+    RigidEvaluate(&bo->body[bo->of_group[st->group[i]]].rm, x0, x, v, a);
     StateVecSet(st->lay.dim, &f[st->lay.dof * i], v);
     StateVecSet(st->lay.dim, &f[st->lay.dof * i + st->lay.v], a);
   }

@@ -221,9 +221,10 @@ static PetscErrorCode NormalsApply(Boundary *bnd, const MotionTable *laws, const
   for (PetscInt s = 0; s < cl->np; s++) {
     const PetscInt i = cl->order[s];
     if (i >= nown) continue;
-    PetscReal *n = &bnd->normal_own[3 * i], off0[3], off[3] = {0, 0, 0};
+    PetscReal *n = &bnd->normal_own[3 * i], x0[3] = {0, 0, 0}, off0[3], off[3] = {0, 0, 0};
     StateVecGet(bnd->dim, &bnd->offset[bnd->dim * i], off0);
-    if (KindIsWall(kind[s])) BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
+    if (own_x0) StateVecGet(bnd->dim, &own_x0[bnd->dim * i], x0);
+    if (KindIsWall(kind[s])) BoundaryOffsetAt(laws->law[own_group[i]], x0, off0, t, off);
     const PetscReal r = std::sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]);
     for (PetscInt d = 0; d < 3; d++) n[d] = r > 0 ? off[d] / r : 0;
   }
@@ -257,10 +258,11 @@ PetscErrorCode BoundaryApply(Boundary *bnd, const Physics *ph, const MotionTable
       bnd->rho[i]    = rho[s];
       bnd->fitted[i] = false;
       if (!KindIsWall(kind[s])) continue;
-      PetscReal off0[3], off[3];
+      PetscReal x0[3] = {0, 0, 0}, off0[3], off[3];
       StateVecGet(bnd->dim, &bnd->offset[bnd->dim * i], off0);
       if (off0[0] * off0[0] + off0[1] * off0[1] + off0[2] * off0[2] > reach2 || (!off0[0] && !off0[1] && !off0[2]) || !CellListAnyNear(cl, bnd->fluid_cell, cell)) continue; // no fluid reaches it
-      BoundaryOffsetAt(laws->law[own_group[i]], own_x0 ? &own_x0[3 * i] : NULL, off0, t, off);
+      if (own_x0) StateVecGet(bnd->dim, &own_x0[bnd->dim * i], x0);
+      BoundaryOffsetAt(laws->law[own_group[i]], x0, off0, t, off);
       NeighbourIndex *nb;
       PetscReal      *dx, *dy, *dz, *r2, rb, xb[3];
       NeighbourListsOfThread(lists, &nb, &dx, &dy, &dz, &r2);

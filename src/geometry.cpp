@@ -456,7 +456,7 @@ PetscErrorCode GeometryCreateParticles(const Geometry *geo, const Physics *ph, c
     MotionEvaluate(&o->motion, s.x, 0, x, v, a);
     StateVecSet(lay.dim, ui, s.x);
     StateVecSet(lay.dim, &ui[lay.v], v);
-    if (pf.x0) PetscCall(PetscArraycpy(&pf.x0[3 * i], s.x, 3));
+    if (pf.x0) StateVecSet(lay.dim, &pf.x0[lay.dim * i], s.x);
     // A face is a seam only where the object spans the period: a body inside a periodic flow has faces.
     PetscBool seam[3];
     for (PetscInt d = 0; d < 3; d++) seam[d] = (PetscBool)(dom->periodic[d] && o->pbox[d] <= dom->lo[d] + 0.5 * geo->dp && o->pbox[d + 3] >= dom->hi[d] - 0.5 * geo->dp);

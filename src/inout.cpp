@@ -244,7 +244,7 @@ PetscErrorCode InOutCreateParticles(InOut *io, const Geometry *geo, const Physic
     MotionEvaluate(&in->motion, mine[s].x, 0, x, v, a);
     StateVecSet(f.lay.dim, ui, mine[s].x);
     StateVecSet(f.lay.dim, &ui[f.lay.v], v);
-    for (PetscInt d = 0; d < 3; d++) f.x0[3 * i + d] = mine[s].x[d];
+    StateVecSet(f.lay.dim, &f.x0[f.lay.dim * i], mine[s].x);
     // Hydrostatic below the buffer's top, as a fluid object is below its own.
     ui[f.lay.rho] = PhysicsDensity(ph, PetscMax(0, -ph->rho0 * ph->g[2] * (in->box[5] - mine[s].x[2])));
     f.m[i]     = PhysicsParticleMass(ph, ui[f.lay.rho], geo->dp);

@@ -100,9 +100,10 @@ static PetscErrorCode ClassifyEvents(const InOut *io, DM sw, std::vector<Spawn> 
   PetscCall(ParticlesGetFields(sw, &f));
   for (PetscInt i = 0; i < f.n; i++) {
     const PetscReal *ui = &f.u[f.lay.dof * i];
-    PetscReal        x[3], v[3];
+    PetscReal        x[3], v[3], x0[3] = {0, 0, 0};
     StateVecGet(f.lay.dim, ui, x);
     StateVecGet(f.lay.dim, &ui[f.lay.v], v);
+    if (f.x0) StateVecGet(f.lay.dim, &f.x0[f.lay.dim * i], x0);
     const Event event = EventOf(io, f.kind[i], f.group[i], x);
     if (event == EVENT_INJECT) {
       const Inlet *in = &io->inlet[f.group[i] - io->group0];
@@ -112,7 +113,7 @@ static PetscErrorCode ClassifyEvents(const InOut *io, DM sw, std::vector<Spawn> 
       for (PetscInt d = 0; d < 3; d++) {
         const PetscReal back = d == in->axis ? in->sign * in->shift : 0;
         s.x[d]               = x[d] - back;
-        s.x0[d]              = f.x0[3 * i + d] - back;
+        s.x0[d]              = x0[d] - back;
         s.v[d]               = v[d];
       }
       spawn.push_back(s);
@@ -157,7 +158,7 @@ static PetscErrorCode AddSpawned(const InOut *io, DM sw, const std::vector<Spawn
     PetscReal *ui = &f.u[f.lay.dof * i];
     StateVecSet(f.lay.dim, ui, p.x);
     StateVecSet(f.lay.dim, &ui[f.lay.v], p.v);
-    for (PetscInt d = 0; d < 3; d++) f.x0[3 * i + d] = p.x0[d];
+    StateVecSet(f.lay.dim, &f.x0[f.lay.dim * i], p.x0);
     ui[f.lay.rho] = p.rho;
     f.m[i]     = p.m;
     f.kind[i]  = KIND_INLET;

@@ -71,8 +71,10 @@ static PetscErrorCode RhsWorkReserve(RhsWork *w, PetscInt dim, PetscInt n, Petsc
 // positions are wrapped only at rebuilds.
 static inline void FollowLaw(const Rhs *rhs, const State *st, PetscInt i, PetscReal t, PetscReal x[3], PetscReal v[3], PetscReal a[3])
 {
-  float xref[3];
-  MotionEvaluate(rhs->laws->law[st->group[i]], &st->x0[3 * i], t, x, v, a);
+  PetscReal x0[3];
+  float     xref[3];
+  StateVecGet(st->lay.dim, &st->x0[st->lay.dim * i], x0);
+  MotionEvaluate(rhs->laws->law[st->group[i]], x0, t, x, v, a);
   StateVecGet(st->lay.dim, &st->xref[st->lay.dim * i], xref);
   DomainNearestImage(rhs->dom, xref, x);
 }

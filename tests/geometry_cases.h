@@ -82,7 +82,7 @@ static PetscErrorCode BuildCase(MPI_Comm comm, const std::string &opts, Geometry
     PetscReal *m = &mine[(NDATA + 1) * i];
     StateVecGet(f.lay.dim, &f.u[f.lay.dof * i], m);
     StateVecGet(f.lay.dim, &f.u[f.lay.dof * i + f.lay.v], m + 3);
-    for (PetscInt d = 0; d < 3; d++) m[6 + d] = f.x0[3 * i + d];
+    StateVecGet(f.lay.dim, &f.x0[f.lay.dim * i], m + 6);
     m[9]  = f.u[f.lay.dof * i + f.lay.rho];
     m[10] = f.kind[i];
     m[11] = f.group[i];

@@ -74,7 +74,7 @@ static inline PetscInt FieldBs(PetscInt bs, const StateLayout &lay) { return bs 
   F(kind, "kind", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* ParticleKind */ \
   F(group, "group", 1, PetscInt, PETSC_INT, FIELD_SNAPSHOT | FIELD_CHECKPOINT) /* the object that made it */ \
   F(gid, "id", 1, PetscInt64, PETSC_INT64, FIELD_SNAPSHOT | FIELD_CHECKPOINT | FIELD_SWARM_PID) /* global id, never changes */ \
-  F(x0, "initial_position", 3, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_FOR_MOTION) /* at t = 0 (laws, floating bodies) */ \
+  F(x0, "initial_position", FIELD_BS_VECTOR, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_FOR_MOTION) /* at t = 0 (laws, floating bodies) */ \
   F(ghost, "ghost_offset", FIELD_BS_VECTOR, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_MDBC) /* walls: to the mDBC ghost node at t = 0 */ \
   F(prev, "previous_state", FIELD_BS_HISTORY, PetscReal, PETSC_REAL, FIELD_CHECKPOINT | FIELD_OPTIONAL | FIELD_FOR_VERLET) /* v and rho one step back (verlet.h) */
 
@@ -157,7 +157,7 @@ typedef struct {
   PetscInt    cap;  // allocated entries of the arrays below
   // The owned particles' data that the steps do not change, in swarm order: the swarm's own
   // arrays, which stay in place until the swarm next changes size or order (the next rebuild,
-  // which sets them again). x0: position at t = 0, 3 each, NULL in a run without motion.
+  // which sets them again). x0: position at t = 0, lay.dim each, NULL in a run without motion.
   const PetscInt64 *gid;
   const PetscInt   *kind, *group;
   const PetscReal  *m, *x0;
