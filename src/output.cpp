@@ -331,11 +331,14 @@ static PetscErrorCode ReadRootArray(MPI_Comm comm, PetscViewer viewer, const cha
 
 PetscErrorCode OutputCheckpointWrite(Output *out, DM sw, PetscViewer viewer)
 {
-  MPI_Comm comm;
+  MPI_Comm    comm;
+  StateLayout lay = {};
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(ParticlesLayout(sw, &lay));
   PetscCall(OutputWriteFields(sw, NULL, viewer, FIELD_CHECKPOINT));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "dim", PETSC_INT, &lay.dim));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "output_count", PETSC_INT, &out->count));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "output_next", PETSC_REAL, &out->next));
   std::vector<PetscReal> npts(out->npoints, out->npoints + out->count);
@@ -345,17 +348,21 @@ PetscErrorCode OutputCheckpointWrite(Output *out, DM sw, PetscViewer viewer)
 }
 
 // The particle fields of a checkpoint into the swarm, spread evenly over the ranks (a migration
-// then sends them home).
+// then sends them home). A checkpoint of the other dimension is an error (one without the
+// attribute is older, and read as it is).
 static PetscErrorCode ReadFields(DM sw, PetscViewer viewer)
 {
-  MPI_Comm comm;
-  PetscInt n = -1;
-
-  StateLayout lay;
+  MPI_Comm    comm;
+  PetscInt    n = -1, dim = 0;
+  StateLayout lay = {};
+  PetscBool   has_dim;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCall(ParticlesLayout(sw, &lay));
+  PetscCall(PetscViewerHDF5HasAttribute(viewer, "/", "dim", &has_dim));
+  if (has_dim) PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", "dim", PETSC_INT, NULL, &dim));
+  PetscCheck(!has_dim || dim == lay.dim, comm, SPH_ERR_INPUT, "-sph_restart: the checkpoint was written by a run with -sph_dim %" PetscInt_FMT ", this run has -sph_dim %" PetscInt_FMT, dim, lay.dim);
   PetscCall(ForEachDataset(FIELD_CHECKPOINT, lay, [&](const Dataset &ds, PetscInt k) -> PetscErrorCode {
     Vec                v;
     const PetscScalar *a;

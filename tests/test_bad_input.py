@@ -114,6 +114,7 @@ TABLE = [
     ("density diffusion too strong for Verlet", ["-ts_type", "sphverlet", "-sph_delta", "0.5"], r"-sph_delta 0.5 with -ts_type sphverlet: .* above delta = 0.1 unstable"),
     # A dbc run keeps no ghost nodes (docs/output.md): its checkpoint cannot continue as mdbc.
     ("mdbc restart of a dbc checkpoint", ["-sph_restart", os.path.abspath("bad_input_dbc/checkpoint_000000.h5"), "-sph_boundary", "mdbc"], r"-sph_boundary mdbc: none of the \d+ wall particles has a ghost-node offset"),
+    ("2D restart of a 3D checkpoint", D2OBJ + ["-sph_restart", os.path.abspath("bad_input_dbc/checkpoint_000000.h5"), "-sph_boundary", "dbc"], r"-sph_restart: the checkpoint was written by a run with -sph_dim 3, this run has -sph_dim 2"),
 ]
 
 
