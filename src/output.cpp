@@ -26,11 +26,14 @@ typedef struct {
   int         flags;
 } Dataset;
 
+// The field component that file component b holds (-1: none, y of a 2D vector).
+static inline PetscInt DatasetComponent(const Dataset &ds, PetscInt b) { return ds.vdim ? StateAxis(ds.vdim, b) : b; }
+
 // The field's value that file component b of row r holds (0 for y of a 2D vector).
 template <class T>
 static inline T DatasetValue(const Dataset &ds, const T *v, PetscInt64 r, PetscInt b)
 {
-  const PetscInt c = ds.vdim ? StateAxis(ds.vdim, b) : b;
+  const PetscInt c = DatasetComponent(ds, b);
   return c < 0 ? (T)0 : v[ds.stride * r + ds.offset + c];
 }
 
@@ -396,7 +399,7 @@ static PetscErrorCode ReadFields(DM sw, PetscViewer viewer)
     PetscCall(DMSwarmGetField(sw, ds.field, &bs, &type, &data));
     for (PetscInt i = 0; i < n; i++)
       for (PetscInt b = 0; b < ds.bs; b++) {
-        const PetscInt c = ds.vdim ? StateAxis(ds.vdim, b) : b;
+        const PetscInt c = DatasetComponent(ds, b);
         if (c < 0) continue; // y of a 2D vector
         const PetscInt  to = ds.stride * i + ds.offset + c;
         const PetscReal x  = PetscRealPart(a[ds.bs * i + b]);
